@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Release build of the whole catkin workspace. Extra arguments go to catkin_make (e.g. a target).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# A pyenv or virtualenv python3 earlier in PATH breaks catkin (No module named 'catkin_pkg').
+export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
+WS="$ROOT/catkin_ws"
+if [[ ! -e "$WS/src/CMakeLists.txt" ]]; then
+  ln -sf /usr/share/catkin/cmake/toplevel.cmake "$WS/src/CMakeLists.txt"
+fi
+JOBS="${ASU_BUILD_JOBS:-2}"
+cd "$WS"
+catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+  -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON -j"$JOBS" "$@"

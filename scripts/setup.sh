@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Installs every dependency of the ASU workspace from Debian 12's own packages (apt only).
+# Idempotent: packages already present are skipped by apt. Uses sudo when not run as root.
+set -euo pipefail
+
+PACKAGES=(
+  # build tools
+  build-essential cmake pkg-config git
+  # ROS 1 from Debian (catkin, roscpp, messages, rosbag, rostest, message_filters)
+  ros-core-dev catkin rosbash python3-rostest python3-rosbag python3-roslaunch
+  python3-rostopic python3-rosmsg python3-rosservice python3-rosnode python3-rosparam
+  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev tf2-tools python3-tf2-ros
+  python3-catkin-pkg python3-empy python3-yaml python3-numpy
+  # core libraries
+  libeigen3-dev libode-dev libsdformat-dev libassimp-dev libyaml-cpp-dev
+  libopencv-dev nlohmann-json3-dev
+  # tests
+  googletest libgtest-dev
+  # tools used by the scripts
+  procps iproute2 util-linux
+)
+
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO="sudo"; else
+    echo "setup.sh: not root and sudo is missing: run as root or install sudo" >&2; exit 1; fi
+fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "setup.sh: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+
+echo "setup.sh: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+if ! $SUDO apt-get update; then
+  echo "setup.sh: apt-get update failed: check the network access to the Debian mirrors" >&2; exit 1
+fi
+if ! $SUDO apt-get install -y --no-install-recommends "${missing[@]}"; then
+  echo "setup.sh: apt-get install failed for: ${missing[*]}" >&2
+  echo "setup.sh: this workspace needs Debian 12 (bookworm) with its main archive" >&2
+  exit 1
+fi
+echo "setup.sh: done"

@@ -1,0 +1,39 @@
+// Maps model names to classes with ordered patterns (first match wins), read from a YAML file:
+//   version: 1
+//   default: other_furniture     # class for names no pattern matches; "skip" to leave them out
+//   rules:
+//     - {pattern: "*Chair*", class: chair}
+//     - {pattern: "*Bookshelf*", class: bookshelf}
+// Patterns are shell globs (*, ?), matched case-insensitively.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "asu_core/class_catalog.h"
+#include "asu_core/status.h"
+
+namespace asu::sim {
+
+class ClassMap {
+ public:
+  struct Rule {
+    std::string pattern;
+    ClassId class_id;
+  };
+  static Status Load(const std::string& path, ClassMap* map);  // errors name file and line
+  void addRule(const std::string& pattern, ClassId class_id) { rules_.push_back({pattern, class_id}); }
+  void setDefault(bool skip, ClassId class_id) { default_skip_ = skip; default_class_ = class_id; }
+  // False when the name matches no rule and the default is "skip".
+  bool classify(const std::string& model_name, ClassId* class_id) const;
+  const std::vector<Rule>& rules() const { return rules_; }
+
+ private:
+  std::vector<Rule> rules_;
+  bool default_skip_ = false;
+  ClassId default_class_ = 16;  // other_furniture
+};
+
+bool GlobMatch(const std::string& pattern, const std::string& text);  // case-insensitive
+
+}  // namespace asu::sim

@@ -1,0 +1,32 @@
+// Procedural, seeded house generator: 3 to 6 axis-aligned rooms joined by doorways (>= 0.9 m),
+// 60 to 250 m^2 of floor, walls 2.6 m high, a ceiling, and furniture of many classes built from
+// several parts (so classes differ in shape), with randomised sizes, colours and placement, no
+// overlaps, every room reachable by a robot of the configured radius.
+#pragma once
+
+#include <cstdint>
+
+#include "asu_core/status.h"
+#include "asu_sim/scene.h"
+
+namespace asu::sim {
+
+struct HouseConfig {
+  int min_rooms = 3;
+  int max_rooms = 6;
+  double min_floor_area_m2 = 60.0;
+  double max_floor_area_m2 = 250.0;
+  double target_floor_area_m2 = 0.0;  // > 0: aim for this area (within the bounds above)
+  double wall_height_m = 2.6;
+  double wall_thickness_m = 0.1;
+  double door_width_m = 1.0;          // >= 0.9
+  double robot_radius_m = 0.2;        // reachability is checked with this radius
+  double clearance_m = 0.15;          // extra free margin kept around furniture on paths
+  bool with_ceiling = true;
+  Status validate() const;
+};
+
+// Generates a house; the same seed and config give the identical scene.
+Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene);
+
+}  // namespace asu::sim

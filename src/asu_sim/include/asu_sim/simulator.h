@@ -1,0 +1,70 @@
+// The simulator core: one scene, the ODE robot, wheel odometry and the renderer stepped together
+// in simulated time, with the camera rendered at a fixed rate. The ROS node and the benchmarks
+// both drive this class; it never includes ROS.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "asu_core/status.h"
+#include "asu_sim/renderer.h"
+#include "asu_sim/robot_physics.h"
+#include "asu_sim/scene.h"
+#include "asu_sim/wheel_odometry.h"
+
+namespace asu::sim {
+
+struct SimulatorConfig {
+  RobotConfig robot;
+  RenderConfig render;
+  OdometryNoiseConfig odometry;
+  double camera_rate_hz = 30.0;
+  Status validate() const;
+};
+
+// Fixed transforms of the camera chain: base_link -> camera_pan_link (translation up by
+// camera_height_m, rotation by pan about z) -> camera_optical_frame (optical rotation).
+Isometry3d T_base_pan(const RobotConfig& robot, double pan_rad);
+Isometry3d T_pan_optical();
+
+struct CameraFrame {
+  double stamp_s = 0.0;
+  Isometry3d T_map_optical = Isometry3d::Identity();  // ground truth pose of the optical frame
+  double pan_rad = 0.0;
+  RenderedFrame images;
+};
+
+class Simulator {
+ public:
+  Simulator(Scene scene, const SimulatorConfig& config);
+  ~Simulator();
+
+  // Advances physics by dt_s. Returns a frame when a camera sample time was crossed.
+  std::optional<CameraFrame> step(double dt_s);
+  // Renders at the current state (no time advance).
+  CameraFrame renderNow();
+
+  void reset();                       // robot to the scene's start pose, time and counters kept
+  void reset(const Pose2d& pose);
+  // Replaces the scene (renderer and physics rebuilt); the robot restarts at its start pose.
+  void setScene(Scene scene);
+
+  RobotPhysics& robot() { return *robot_; }
+  const RobotPhysics& robot() const { return *robot_; }
+  const WheelOdometry& odometry() const { return *odometry_; }
+  const Scene& scene() const { return scene_; }
+  const SimulatorConfig& config() const { return config_; }
+  double timeS() const { return robot_->timeS(); }
+
+ private:
+  void rebuild();
+  Scene scene_;
+  SimulatorConfig config_;
+  std::unique_ptr<RobotPhysics> robot_;
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<WheelOdometry> odometry_;
+  double next_camera_time_s_ = 0.0;
+};
+
+}  // namespace asu::sim

@@ -1,0 +1,1 @@
+#include "asu_sim/robot_physics.h"

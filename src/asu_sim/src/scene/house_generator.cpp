@@ -1,0 +1,1 @@
+#include "asu_sim/house_generator.h"

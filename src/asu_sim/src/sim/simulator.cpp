@@ -1,0 +1,1 @@
+#include "asu_sim/simulator.h"
