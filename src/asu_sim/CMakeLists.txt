@@ -24,7 +24,7 @@ catkin_package(
 )
 
 # ROS-free core, one library per module (src/<module>/); src/ros and src/nodes hold the ROS face.
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
 add_library(asu_sim_scene ${SCENE_SOURCES})
@@ -46,6 +46,9 @@ file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
 add_library(asu_sim ${SIM_SOURCES})
 target_link_libraries(asu_sim asu_sim_scene asu_sim_world asu_sim_render asu_sim_physics
                       nlohmann_json::nlohmann_json)
+get_filename_component(ASU_SIM_REAL_DIR ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)
+target_compile_definitions(asu_sim PRIVATE
+  ASU_SIM_DEFAULT_CLASS_MAP="${ASU_SIM_REAL_DIR}/config/class_map.yaml")
 
 # Command-line tools (ROS-free).
 add_executable(asu_scene_tool tools/asu_scene_tool.cpp)

@@ -55,7 +55,8 @@ class Simulator {
   const WheelOdometry& odometry() const { return *odometry_; }
   const Scene& scene() const { return scene_; }
   const SimulatorConfig& config() const { return config_; }
-  double timeS() const { return robot_->timeS(); }
+  // Simulated time since construction (s); continues across setScene().
+  double timeS() const { return time_offset_s_ + (robot_ ? robot_->timeS() : 0.0); }
 
  private:
   void rebuild();
@@ -64,6 +65,7 @@ class Simulator {
   std::unique_ptr<RobotPhysics> robot_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<WheelOdometry> odometry_;
+  double time_offset_s_ = 0.0;
   double next_camera_time_s_ = 0.0;
 };
 

@@ -1,1 +1,31 @@
-int main() { return 0; }  // placeholder until written
+// rosrun asu_sim asu_sim_node: the simulator (see README.md for topics and parameters).
+#include <ros/ros.h>
+
+#include "asu_sim/ros/sim_params.h"
+#include "asu_sim/ros/sim_server.h"
+#include "asu_sim/scene_source.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "asu_sim");
+  ros::NodeHandle nh, nh_private("~");
+  asu::sim::SimNodeParams params;
+  if (asu::Status s = asu::sim::LoadSimNodeParams(nh_private, &params); !s.ok()) {
+    ROS_FATAL("asu_sim: bad configuration: %s", s.message().c_str());
+    return 1;
+  }
+  asu::sim::SceneRequest request;
+  request.path = params.scene_file;
+  request.seed = static_cast<std::uint32_t>(params.seed);
+  request.class_map_path = params.class_map;
+  request.house.target_floor_area_m2 = params.target_floor_area_m2;
+  asu::sim::Scene scene;
+  std::vector<std::string> report;
+  if (asu::Status s = asu::sim::LoadSceneFromRequest(request, &scene, &report); !s.ok()) {
+    ROS_FATAL("asu_sim: parameter ~scene_file / ~seed: %s", s.message().c_str());
+    return 1;
+  }
+  for (const std::string& line : report) ROS_INFO("asu_sim: %s", line.c_str());
+  asu::sim::SimServer server(nh, params, std::make_unique<asu::sim::Simulator>(std::move(scene), params.sim));
+  server.spin();
+  return 0;
+}
