@@ -9,7 +9,9 @@ PACKAGES=(
   # ROS 1 from Debian (catkin, roscpp, messages, rosbag, rostest, message_filters)
   ros-core-dev catkin rosbash python3-rostest python3-rosbag python3-roslaunch
   python3-rostopic python3-rosmsg python3-rosservice python3-rosnode python3-rosparam
-  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev tf2-tools python3-tf2-ros
+  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev tf2-tools python3-tf2-ros topic-tools
+  python3-rospy python3-std-msgs python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
+  python3-rosgraph-msgs python3-tf2-msgs python3-std-srvs
   python3-catkin-pkg python3-empy python3-yaml python3-numpy
   # core libraries
   libeigen3-dev libode-dev libsdformat-dev libassimp-dev libyaml-cpp-dev
