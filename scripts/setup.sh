@@ -16,6 +16,8 @@ PACKAGES=(
   # core libraries
   libeigen3-dev libode-dev libsdformat-dev libassimp-dev libyaml-cpp-dev
   libopencv-dev nlohmann-json3-dev
+  libpcl-dev libpcl-conversions-dev liboctomap-dev octomap-tools libmessage-filters-dev
+  python3-venv
   # tests
   googletest libgtest-dev
   # tools used by the scripts

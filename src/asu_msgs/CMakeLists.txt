@@ -3,8 +3,9 @@ project(asu_msgs)
 
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
 
-add_message_files(FILES CollisionEvent.msg)
-add_service_files(FILES LoadScene.srv SaveGroundTruth.srv)
+add_message_files(FILES CollisionEvent.msg FusionStatus.msg Octomap.msg OccupancyStatus.msg
+                  TsdfBlock.msg TsdfBlocks.msg)
+add_service_files(FILES FilePath.srv LoadScene.srv SaveGroundTruth.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

@@ -1,0 +1,13 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>asu_fusion</name>
+  <version>0.1.0</version>
+  <description>Sparse block-hashed TSDF fusion of RGB-D frames with changed-block tracking, incremental marching cubes, volume save/load; its ROS node.</description>
+  <maintainer email="dev@asu.local">ASU developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>asu_core</depend>
+  <depend>eigen</depend>
+  <depend>libpcl-all-dev</depend>
+  <test_depend>rosunit</test_depend>
+</package>

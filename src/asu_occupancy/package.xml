@@ -1,0 +1,13 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>asu_occupancy</name>
+  <version>0.1.0</version>
+  <description>OctoMap occupancy with fast frame insertion, incremental frontiers, 2-D obstacle map with distances, occupancy entropy; its ROS node.</description>
+  <maintainer email="dev@asu.local">ASU developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>asu_core</depend>
+  <depend>eigen</depend>
+  <depend>octomap</depend>
+  <test_depend>rosunit</test_depend>
+</package>
