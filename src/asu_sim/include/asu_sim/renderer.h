@@ -2,6 +2,15 @@
 // along the optical axis, NaN where invalid, REP-118), class ids and instance ids per pixel.
 // Depth outside [min_depth_m, max_depth_m] is invalid (NaN) like a Kinect v1; the noise model
 // is applied to valid depths. Deterministic: the same seed and calls give the same images.
+//
+// A one-thread software z-buffer: the scene is tessellated once into map-frame triangles grouped
+// in small clusters with bounding boxes; per frame, clusters outside the view frustum are skipped,
+// the rest are moved to the optical frame, clipped at the near plane and scan-converted into an
+// inverse-depth buffer plus a triangle index per pixel; one resolve pass then writes depth,
+// colour (flat shading, once per triangle per frame), class and instance images. Pixels that see
+// nothing are black, NaN, class 0, instance 0. Rendering is two-sided (meshes of any winding show
+// from both sides); only the hidden far faces of closed primitives are skipped, which changes no
+// pixel.
 #pragma once
 
 #include <cstdint>
@@ -16,13 +25,13 @@
 namespace asu::sim {
 
 struct RenderConfig {
-  PinholeCamera camera;          // Kinect v1 defaults
+  PinholeCamera camera;  // Kinect v1 defaults
   double min_depth_m = 0.5;
   double max_depth_m = 4.5;
-  double near_clip_m = 0.05;     // geometry closer than this is clipped
-  DepthNoiseConfig noise;        // Gaussian sigma 0.03 m by default
-  int round_segments = 16;       // tessellation of cylinders and spheres
-  Status validate() const;       // names the offending field
+  double near_clip_m = 0.05;  // geometry closer than this is clipped
+  DepthNoiseConfig noise;     // Gaussian sigma 0.03 m by default
+  int round_segments = 16;    // tessellation of cylinders and spheres
+  Status validate() const;    // names the offending field
 };
 
 // One rendered frame; all images row-major, width x height.
@@ -38,12 +47,21 @@ struct RenderedFrame {
 
 class Renderer {
  public:
-  // Tessellates the scene once; the renderer keeps no reference to the scene.
+  // Tessellates the scene once; the renderer keeps no reference to the scene. The config must
+  // pass validate() (the caller checks it); with an invalid one, frames come out empty (0 x 0).
+  // Triangles with non-finite vertices are dropped.
   Renderer(const Scene& scene, const RenderConfig& config);
   ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
 
-  // Renders the view from the camera whose optical frame has pose T_map_optical.
+  // Renders the view from the camera whose optical frame has pose T_map_optical. Pass the same
+  // frame again and again: its buffers are reused, so steady-state rendering allocates nothing.
+  // Advances the depth noise stream by one frame.
   void render(const Isometry3d& T_map_optical, RenderedFrame* frame);
+
+  // Restarts the depth noise stream (e.g. when an episode is reset with a new seed).
+  void reseedNoise(std::uint64_t seed);
 
   const RenderConfig& config() const;
   std::size_t numTriangles() const;

@@ -49,7 +49,7 @@ void BoxMesh(const Vector3d& size_m, std::vector<Eigen::Vector3d>* v,
   for (int i = 0; i < 8; ++i) {
     v->emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
   }
-  // Two triangles per face, outward winding.
+  // Two triangles per face (wound inward; nothing relies on the winding).
   const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
                            {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
   for (const auto& f : faces) {
