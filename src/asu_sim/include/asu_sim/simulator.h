@@ -5,7 +5,6 @@
 
 #include <functional>
 #include <memory>
-#include <optional>
 
 #include "asu_core/status.h"
 #include "asu_sim/renderer.h"
@@ -40,12 +39,15 @@ class Simulator {
   Simulator(Scene scene, const SimulatorConfig& config);
   ~Simulator();
 
-  // Advances physics by dt_s. Returns a frame when a camera sample time was crossed.
-  std::optional<CameraFrame> step(double dt_s);
-  // Renders at the current state (no time advance).
-  CameraFrame renderNow();
+  // Advances physics by dt_s. Returns the camera frame when a camera sample time was crossed,
+  // else nullptr. The frame is owned by the simulator and valid until the next step/render call
+  // (its buffers are reused: no allocation per frame).
+  const CameraFrame* step(double dt_s);
+  // Renders at the current state (no time advance); same ownership as step().
+  const CameraFrame& renderNow();
 
-  void reset();                       // robot to the scene's start pose, time and counters kept
+  // Robot to the scene's start pose (or pose): at rest, collision count 0; time runs on.
+  void reset();
   void reset(const Pose2d& pose);
   // Replaces the scene (renderer and physics rebuilt); the robot restarts at its start pose.
   void setScene(Scene scene);
@@ -65,6 +67,7 @@ class Simulator {
   std::unique_ptr<RobotPhysics> robot_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<WheelOdometry> odometry_;
+  CameraFrame frame_;
   double time_offset_s_ = 0.0;
   double next_camera_time_s_ = 0.0;
 };

@@ -51,7 +51,7 @@ void SimServer::spin() {
 }
 
 void SimServer::stepOnce() {
-  const std::optional<CameraFrame> frame = sim_->step(params_.clock_step_s);
+  const CameraFrame* frame = sim_->step(params_.clock_step_s);
   publishClock();
   const ros::Time stamp(sim_->timeS());
   // tf goes out at the odometry rate and at every camera frame's exact stamp, so consumers of the

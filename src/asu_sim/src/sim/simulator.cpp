@@ -39,25 +39,24 @@ void Simulator::rebuild() {
   next_camera_time_s_ = timeS();
 }
 
-std::optional<CameraFrame> Simulator::step(double dt_s) {
+const CameraFrame* Simulator::step(double dt_s) {
   robot_->step(dt_s);
   const double now_s = timeS();
   odometry_->update(now_s, robot_->leftWheelAngleRad(), robot_->rightWheelAngleRad());
   // A small tolerance absorbs the rounding of the fixed physics step.
-  if (now_s + 1e-9 < next_camera_time_s_) return std::nullopt;
+  if (now_s + 1e-9 < next_camera_time_s_) return nullptr;
   const double period_s = 1.0 / config_.camera_rate_hz;
   while (next_camera_time_s_ <= now_s + 1e-9) next_camera_time_s_ += period_s;
-  return renderNow();
+  return &renderNow();
 }
 
-CameraFrame Simulator::renderNow() {
-  CameraFrame frame;
-  frame.stamp_s = timeS();
-  frame.pan_rad = robot_->panRad();
-  frame.T_map_optical =
-      robot_->T_map_base() * T_base_pan(config_.robot, frame.pan_rad) * T_pan_optical();
-  renderer_->render(frame.T_map_optical, &frame.images);
-  return frame;
+const CameraFrame& Simulator::renderNow() {
+  frame_.stamp_s = timeS();
+  frame_.pan_rad = robot_->panRad();
+  frame_.T_map_optical =
+      robot_->T_map_base() * T_base_pan(config_.robot, frame_.pan_rad) * T_pan_optical();
+  renderer_->render(frame_.T_map_optical, &frame_.images);
+  return frame_;
 }
 
 void Simulator::reset() { reset(scene_.start_pose); }
