@@ -19,14 +19,24 @@ struct HouseConfig {
   double target_floor_area_m2 = 0.0;  // > 0: aim for this area (within the bounds above)
   double wall_height_m = 2.6;
   double wall_thickness_m = 0.1;
-  double door_width_m = 1.0;          // >= 0.9
-  double robot_radius_m = 0.2;        // reachability is checked with this radius
-  double clearance_m = 0.15;          // extra free margin kept around furniture on paths
+  double door_width_m = 1.0;    // >= 0.9
+  double door_height_m = 2.1;   // top of the opening; a lintel fills the wall above
+  double robot_radius_m = 0.2;  // reachability is checked with this radius
+  double clearance_m = 0.15;    // extra free margin kept around furniture on paths
   bool with_ceiling = true;
+  // Besides ranges: the area bounds must fit min_rooms..max_rooms rooms of 9 to 85 m^2, the door
+  // must fit a 2.5 m room and pass the robot with its clearance, and walls may be at most twice
+  // the robot radius thick (the free-space grid joins rooms through a doorway by growing them).
   Status validate() const;
 };
 
-// Generates a house; the same seed and config give the identical scene.
+// Generates a house; the same seed and config give the identical scene (on one platform: the
+// std:: distributions are implementation-defined). Objects come in this order, with instance ids
+// 1..N and names "<class>_<id>": one wall object per straight run of wall (boxes around the
+// doorways, a lintel above each), one floor and one ceiling box per room, one door (open leaf +
+// handle) per doorway, then the furniture, no piece resting on another. scene->rooms holds the
+// room interiors (wall face to wall face), rooms[0] being the living room, where start_pose is.
+// Fails (naming the field) on an invalid config, or when no layout satisfies it.
 Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene);
 
 }  // namespace asu::sim

@@ -61,7 +61,7 @@ struct Scene {
   std::string source;           // "generated", a file path, or a .world path
   std::uint32_t seed = 0;       // generator seed (0 for loaded worlds)
   double wall_height_m = 2.6;
-  double floor_area_m2 = 0.0;   // free floor area inside the rooms (or the world's floor footprint)
+  double floor_area_m2 = 0.0;   // sum of the room interiors (or the world's floor footprint)
   std::vector<Room> rooms;      // empty for imported worlds without room information
   std::vector<SceneObject> objects;
   Pose2d start_pose;            // a collision-free pose for the robot
