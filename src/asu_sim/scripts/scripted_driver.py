@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """rosrun asu_sim scripted_driver.py: drives the simulated robot with a scripted, reactive motion
-(forward, turning away when the depth image shows an obstacle closer than ~0.9 m) while sweeping
-the camera pan, for ~duration sim seconds; then writes one RGB, depth and label PNG, prints the
-topic rates measured in sim time, and exits.
+(forward with the camera ahead, turning away when the depth image shows an obstacle closer than
+~0.9 m, backing up after a collision, stopping every few metres to sweep the camera pan) for
+~duration sim seconds; then writes the RGB, depth and label PNGs of the view that showed the most
+classes, prints the topic rates measured in sim time, and exits.
 
 Private parameters: ~duration_s (30), ~snapshot_dir ("" = no PNGs), ~pan_amplitude_rad (1.2).
 """
@@ -57,6 +58,9 @@ def save_snapshot(directory, rgb, depth, label):
 
 
 class Driver:
+    """States: forward (camera ahead, watching the depth), turn, back up after a collision, and
+    every few metres a stop to sweep the camera from -amplitude to +amplitude and back."""
+
     def __init__(self):
         self.duration_s = float(rospy.get_param("~duration_s", 30.0))
         self.snapshot_dir = rospy.get_param("~snapshot_dir", "")
@@ -66,58 +70,92 @@ class Driver:
             sys.exit(1)
         self.stamps = {t: [] for t, _ in RATE_TOPICS}
         self.latest = {}
+        self.best = None          # (distinct classes, images) of the richest view so far
+        self.next_sample_s = 0.0
         self.collisions = 0
-        self.front_m = float("inf")
+        self.blocked = False
         self.subs = [rospy.Subscriber(t, c, self.on_msg, callback_args=t, queue_size=5) for t, c in RATE_TOPICS]
         self.subs.append(rospy.Subscriber("collisions", CollisionEvent, self.on_collision))
         self.cmd = rospy.Publisher("cmd_vel", Twist, queue_size=1)
         self.pan = rospy.Publisher("camera/pan_cmd", Float64, queue_size=1)
 
     def on_msg(self, msg, topic):
-        self.stamps[topic].append(msg.header.stamp.to_sec())
-        if isinstance(msg, Image):
-            self.latest[topic] = msg
-            if topic == "camera/depth/image_raw":
-                self.front_m = self.front_distance(msg)
+        stamp = msg.header.stamp.to_sec()
+        self.stamps[topic].append(stamp)
+        if not isinstance(msg, Image):
+            return
+        self.latest[topic] = msg
+        if topic == "camera/depth/image_raw":
+            self.blocked = self.is_blocked(msg)
+        if topic == "camera/semantic/image_raw" and stamp >= self.next_sample_s:
+            self.next_sample_s = stamp + 0.5
+            needed = ["camera/rgb/image_raw", "camera/depth/image_raw"]
+            if all(n in self.latest and self.latest[n].header.stamp == msg.header.stamp for n in needed):
+                label = struct.unpack_from("<%dH" % (msg.width * msg.height), msg.data)
+                distinct = len(set(label[::97]))
+                if self.best is None or distinct > self.best[0]:
+                    self.best = (distinct, [self.latest[needed[0]], self.latest[needed[1]], msg])
 
     def on_collision(self, msg):
         self.collisions += 1
+        self.bumped = True
 
     @staticmethod
-    def front_distance(depth):
-        """Smallest valid depth in a band around the image centre (robot height band)."""
-        best = float("inf")
-        w = depth.width
+    def is_blocked(depth):
+        """True when the band ahead at robot height is closer than 0.9 m or mostly invalid
+        (closer than the sensor's 0.5 m minimum)."""
+        w, near, invalid, total = depth.width, 0, 0, 0
         for r in range(depth.height // 3, depth.height, 24):
             vals = struct.unpack_from("<%df" % w, depth.data, r * depth.step)
             for v in vals[w // 4: 3 * w // 4: 8]:
-                if v == v and v < best:
-                    best = v
-        return best
+                total += 1
+                if v != v:
+                    invalid += 1
+                elif v < 0.9:
+                    near += 1
+        return near > 0.05 * total or invalid > 0.6 * total
 
     def run(self):
         rospy.loginfo("scripted driver: %.0f sim seconds", self.duration_s)
         while rospy.Time.now().to_sec() == 0.0 and not rospy.is_shutdown():
             rospy.sleep(0.05)
         start = rospy.Time.now().to_sec()
-        turn_until = 0.0
+        self.bumped = False
+        state, state_end, turns, forward_time = "scan", start + 7.0, 0, 0.0
         rate = rospy.Rate(20)
         while not rospy.is_shutdown():
             now = rospy.Time.now().to_sec()
-            t = now - start
-            if t > self.duration_s:
+            if now - start > self.duration_s:
                 break
-            twist = Twist()
-            # The camera sweeps, so only trust the depth when it looks roughly forward.
-            pan = self.pan_amplitude * math.sin(0.4 * t)
-            if now < turn_until:
-                twist.angular.z = 0.6
-            elif abs(pan) < 0.35 and self.front_m < 0.9:
-                turn_until = now + 1.5
-                twist.angular.z = 0.6
-            else:
-                twist.linear.x = 0.25
-                twist.angular.z = 0.15 * math.sin(0.2 * t)
+            twist, pan = Twist(), 0.0
+            if self.bumped:
+                self.bumped = False
+                state, state_end = "back", now + 1.0
+            if state == "back":
+                twist.linear.x = -0.15
+                if now > state_end:
+                    turns += 1
+                    state, state_end = "turn", now + 1.0 + 0.5 * (turns % 4)
+            elif state == "turn":
+                twist.angular.z = 0.6 if turns % 3 else -0.6
+                if now > state_end:
+                    state = "forward"
+            elif state == "scan":
+                # One slow sweep out to each side and back to the front.
+                phase = 1.0 - (state_end - now) / 7.0
+                pan = self.pan_amplitude * math.sin(2.0 * math.pi * phase)
+                if now > state_end:
+                    state, forward_time = "forward", 0.0
+            else:  # forward, camera ahead
+                if self.blocked:
+                    turns += 1
+                    state, state_end = "turn", now + 1.0 + 0.5 * (turns % 4)
+                else:
+                    twist.linear.x = 0.25
+                    twist.angular.z = 0.1 * math.sin(0.3 * (now - start))
+                    forward_time += 0.05
+                    if forward_time > 6.0:
+                        state, state_end = "scan", now + 7.0
             self.cmd.publish(twist)
             self.pan.publish(Float64(pan))
             rate.sleep()
@@ -132,10 +170,10 @@ class Driver:
             print("  %-28s %6.1f Hz  (%d messages)" % (topic, hz, len(s)))
         print("collisions: %d" % self.collisions)
         if self.snapshot_dir:
-            needed = ["camera/rgb/image_raw", "camera/depth/image_raw", "camera/semantic/image_raw"]
-            if all(n in self.latest for n in needed):
-                save_snapshot(self.snapshot_dir, *[self.latest[n] for n in needed])
-                print("wrote %s/{rgb,depth,label}.png" % self.snapshot_dir)
+            if self.best is not None:
+                save_snapshot(self.snapshot_dir, *self.best[1])
+                print("wrote %s/{rgb,depth,label}.png (the view with the most classes, t = %.1f s)"
+                      % (self.snapshot_dir, self.best[1][0].header.stamp.to_sec()))
             else:
                 print("no images received: no PNGs written", file=sys.stderr)
 

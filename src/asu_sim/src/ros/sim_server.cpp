@@ -56,10 +56,12 @@ void SimServer::stepOnce() {
   const ros::Time stamp(sim_->timeS());
   // tf goes out at the odometry rate and at every camera frame's exact stamp, so consumers of the
   // images never extrapolate; never twice with one stamp (tf2 rejects repeated data).
-  if (frame || sim_->timeS() + 1e-9 >= next_odom_time_s_) {
-    publishOdometryAndTf(stamp);
+  const bool odom_due = sim_->timeS() + 1e-9 >= next_odom_time_s_;
+  if (odom_due) {
+    publishOdometry(stamp);
     while (next_odom_time_s_ <= sim_->timeS() + 1e-9) next_odom_time_s_ += 1.0 / params_.odom_rate_hz;
   }
+  if (odom_due || frame) publishTf(stamp);
   if (frame) publishCamera(*frame);
   publishCollisions();
 }
@@ -79,7 +81,7 @@ void SimServer::publishStaticTf() {
   static_tf_.sendTransform(t);
 }
 
-void SimServer::publishOdometryAndTf(const ros::Time& stamp) {
+void SimServer::publishOdometry(const ros::Time& stamp) {
   const RobotPhysics& robot = sim_->robot();
   const WheelOdometry& odom = sim_->odometry();
   const Pose2d truth = robot.pose();
@@ -99,7 +101,12 @@ void SimServer::publishOdometryAndTf(const ros::Time& stamp) {
   gt.child_frame_id = params_.base_frame;
   ros_conv::ToOdometry(truth, forward_mps, robot.yawRateRadps(), &gt);
   gt_odom_pub_.publish(gt);
+}
 
+void SimServer::publishTf(const ros::Time& stamp) {
+  const RobotPhysics& robot = sim_->robot();
+  const WheelOdometry& odom = sim_->odometry();
+  const Pose2d truth = robot.pose();
   // map -> odom absorbs the odometry error so that map -> base_link is the true pose (REP-105).
   const Isometry3d T_odom_base = IsometryFromPose2d(odom.pose());
   const Isometry3d T_map_base = IsometryFromPose2d(truth);

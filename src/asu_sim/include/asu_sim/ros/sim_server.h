@@ -37,7 +37,8 @@ class SimServer {
                          asu_msgs::SaveGroundTruth::Response& res);
 
   void publishClock();
-  void publishOdometryAndTf(const ros::Time& stamp);
+  void publishOdometry(const ros::Time& stamp);
+  void publishTf(const ros::Time& stamp);
   void publishCamera(const CameraFrame& frame);
   void publishCollisions();
   void publishStaticTf();
