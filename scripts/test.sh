@@ -6,7 +6,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 "$ROOT/scripts/setup.sh"
 "$ROOT/scripts/build.sh"
-"$ROOT/scripts/build.sh" tests
+# --force-cmake: the cached test environment (setup_cached.sh) only lists the devel python folder
+# when it existed at configure time, which a first build creates; without it rostests cannot
+# import generated messages.
+"$ROOT/scripts/build.sh" --force-cmake tests
 asu_source_ws
 mkdir -p "$ROS_HOME"
 cd "$WS/build"
