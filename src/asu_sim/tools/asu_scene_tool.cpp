@@ -75,7 +75,7 @@ bool ParseNumber(const std::string& text, double* value) {
   return end != text.c_str() && *end == '\0' && std::isfinite(*value);
 }
 
-Status LoadAnyScene(const Args& args, Scene* scene) {
+Status LoadAnyScene(const Args& args, Scene* scene, std::vector<std::string>* report_out = nullptr) {
   SceneRequest request;
   request.class_map_path = args.get("class-map");
   if (args.scene.rfind("seed:", 0) == 0) {
@@ -90,6 +90,7 @@ Status LoadAnyScene(const Args& args, Scene* scene) {
   std::vector<std::string> report;
   const Status s = LoadSceneFromRequest(request, scene, &report);
   for (const std::string& line : report) std::cerr << line << "\n";
+  if (report_out) *report_out = report;
   return s;
 }
 
@@ -113,7 +114,8 @@ int Generate(const Args& args) {
 
 int Info(const Args& args) {
   Scene scene;
-  if (Status s = LoadAnyScene(args, &scene); !s.ok()) return Fail(s.message());
+  std::vector<std::string> report;
+  if (Status s = LoadAnyScene(args, &scene, &report); !s.ok()) return Fail(s.message());
   std::map<std::string, int> classes;
   for (const SceneObject& o : scene.objects) ++classes[ClassName(o.class_id)];
   const Eigen::AlignedBox3d b = scene.bounds();
@@ -127,6 +129,7 @@ int Info(const Args& args) {
   j["area_m2"] = scene.floor_area_m2;
   j["rooms"] = scene.rooms.size();
   j["skipped"] = scene.skipped;
+  j["load_report"] = report;  // what was loaded, fallbacks used, what was skipped and why
   j["bounds_min_m"] = {b.min().x(), b.min().y(), b.min().z()};
   j["bounds_max_m"] = {b.max().x(), b.max().y(), b.max().z()};
   j["start_pose"] = {{"x_m", scene.start_pose.x_m}, {"y_m", scene.start_pose.y_m}, {"yaw_rad", scene.start_pose.yaw_rad}};
