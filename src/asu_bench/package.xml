@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>asu_bench</name>
+  <version>0.1.0</version>
+  <description>Headless, ROS-free benchmarks of the ASU cores on seeded workloads (mapping today; the whole loop next).</description>
+  <maintainer email="dev@asu.local">ASU developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>asu_core</depend>
+  <depend>asu_sim</depend>
+  <test_depend>rosunit</test_depend>
+</package>
