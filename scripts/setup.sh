@@ -11,7 +11,7 @@ PACKAGES=(
   python3-rostopic python3-rosmsg python3-rosservice python3-rosnode python3-rosparam
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev tf2-tools python3-tf2-ros topic-tools
   python3-rospy python3-std-msgs python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
-  python3-rosgraph-msgs python3-tf2-msgs python3-std-srvs
+  python3-rosgraph-msgs python3-tf2-msgs python3-std-srvs python3-visualization-msgs
   python3-catkin-pkg python3-empy python3-yaml python3-numpy
   # core libraries
   libeigen3-dev libode-dev libsdformat-dev libassimp-dev libyaml-cpp-dev
