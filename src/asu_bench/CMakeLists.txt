@@ -5,14 +5,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS asu_core asu_sim)
+find_package(catkin REQUIRED COMPONENTS asu_core asu_sim asu_fusion asu_occupancy)
 find_package(Eigen3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asu_bench
-  CATKIN_DEPENDS asu_core asu_sim
+  CATKIN_DEPENDS asu_core asu_sim asu_fusion asu_occupancy
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -21,6 +21,9 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(asu_bench ${CORE_SOURCES})
 target_link_libraries(asu_bench ${catkin_LIBRARIES})
+
+add_executable(asu_mapping_bench tools/mapping_bench.cpp)
+target_link_libraries(asu_mapping_bench asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 
 if(CATKIN_ENABLE_TESTING)
   file(GLOB TESTS CONFIGURE_DEPENDS test/*_test.cpp)

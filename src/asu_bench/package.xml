@@ -8,5 +8,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>asu_core</depend>
   <depend>asu_sim</depend>
+  <depend>asu_fusion</depend>
+  <depend>asu_occupancy</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -7,7 +7,17 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>asu_core</depend>
+  <depend>asu_msgs</depend>
   <depend>eigen</depend>
   <depend>octomap</depend>
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>message_filters</depend>
+  <depend>tf2_ros</depend>
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>asu_sim</test_depend>
+  <test_depend>rospy</test_depend>
 </package>

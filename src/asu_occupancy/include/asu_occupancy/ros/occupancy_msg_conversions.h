@@ -1,0 +1,51 @@
+// Free functions between ROS messages and the occupancy core's types.
+#pragma once
+
+#include <asu_msgs/Octomap.h>
+#include <geometry_msgs/Transform.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <memory>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "asu_core/pinhole_camera.h"
+#include "asu_core/status.h"
+#include "asu_core/transform.h"
+#include "asu_occupancy/depth_frame.h"
+#include "asu_occupancy/obstacle_map_2d.h"
+
+namespace asu::occupancy::ros_conv {
+
+// K -> fx, fy, cx, cy; width, height. Distortion is ignored (rectified images expected).
+Status FromCameraInfo(const sensor_msgs::CameraInfo& msg, PinholeCamera* camera);
+
+// A depth image (32FC1 metres or 16UC1 millimetres, REP-118; 16UC1 0 = no return) with its
+// camera. Errors: unsupported encoding, size differing from camera_info, truncated data.
+Status FromDepthImage(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
+                      DepthFrame* frame);
+
+// The binary stream of octomap_msgs::binaryMapToMsg; header left to the caller.
+void ToOctomapMsg(const octomap::OcTree& tree, asu_msgs::Octomap* msg);
+// The inverse (binary maps of type "OcTree" only); a malformed message is an error.
+Status FromOctomapMsg(const asu_msgs::Octomap& msg, std::unique_ptr<octomap::OcTree>* tree);
+
+// Grid geometry into info (origin at the corner of cell (0, 0), z = 0); header left to the caller.
+void ToOccupancyGridMsg(const ObstacleGrid& grid, nav_msgs::OccupancyGrid* msg);
+// The distance field as a 32FC1 image with the obstacle map's geometry: pixel (col, row) is
+// grid cell (col, row), row 0 at the grid's smallest y (the layout of OccupancyGrid.data);
+// metres, +inf where the map has no obstacle.
+void ToDistanceImageMsg(const DistanceField& field, sensor_msgs::Image* msg);
+ObstacleGrid FromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg);
+
+// Voxel centres as an xyz float32 cloud (unordered, height 1).
+void ToVoxelCloudMsg(const std::vector<VoxelIndex>& voxels, double voxel_size_m,
+                     sensor_msgs::PointCloud2* msg);
+
+Isometry3d FromTransformMsg(const geometry_msgs::Transform& msg);
+
+}  // namespace asu::occupancy::ros_conv

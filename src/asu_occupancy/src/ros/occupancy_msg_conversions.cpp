@@ -1,0 +1,177 @@
+#include "asu_occupancy/ros/occupancy_msg_conversions.h"
+
+#include <sensor_msgs/image_encodings.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "asu_occupancy/octomap_io.h"
+
+namespace asu::occupancy::ros_conv {
+namespace {
+
+bool HostIsBigEndian() {
+  const std::uint16_t one = 1;
+  unsigned char first;
+  std::memcpy(&first, &one, 1);
+  return first == 0;
+}
+
+// Reads pixel (u, v) of a row-major image as T, swapping bytes when the image's endianness
+// differs from the host's.
+template <typename T>
+T ReadPixel(const sensor_msgs::Image& image, int u, int v, bool swap) {
+  unsigned char bytes[sizeof(T)];
+  std::memcpy(bytes, image.data.data() + static_cast<std::size_t>(v) * image.step + u * sizeof(T),
+              sizeof(T));
+  if (swap) {
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
+  }
+  T value;
+  std::memcpy(&value, bytes, sizeof(T));
+  return value;
+}
+
+}  // namespace
+
+Status FromCameraInfo(const sensor_msgs::CameraInfo& msg, PinholeCamera* camera) {
+  PinholeCamera c;
+  c.width_px = static_cast<int>(msg.width);
+  c.height_px = static_cast<int>(msg.height);
+  c.fx_px = msg.K[0];
+  c.fy_px = msg.K[4];
+  c.cx_px = msg.K[2];
+  c.cy_px = msg.K[5];
+  if (Status s = c.validate(); !s.ok()) return Status::Error("camera_info: " + s.message());
+  *camera = c;
+  return Status::Ok();
+}
+
+Status FromDepthImage(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
+                      DepthFrame* frame) {
+  namespace enc = sensor_msgs::image_encodings;
+  const bool metres = image.encoding == enc::TYPE_32FC1;
+  const bool millimetres = image.encoding == enc::TYPE_16UC1 || image.encoding == enc::MONO16;
+  if (!metres && !millimetres) {
+    return Status::Error("unsupported depth encoding '" + image.encoding +
+                         "' (32FC1 metres or 16UC1 millimetres)");
+  }
+  PinholeCamera camera;
+  if (Status s = FromCameraInfo(info, &camera); !s.ok()) return s;
+  if (image.width != info.width || image.height != info.height) {
+    return Status::Error("depth image is " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + ", camera_info " +
+                         std::to_string(info.width) + "x" + std::to_string(info.height));
+  }
+  const std::size_t pixel_bytes = metres ? 4 : 2;
+  if (image.step < image.width * pixel_bytes ||
+      image.data.size() < static_cast<std::size_t>(image.step) * image.height) {
+    return Status::Error("depth image data is truncated (step " + std::to_string(image.step) +
+                         ", " + std::to_string(image.data.size()) + " bytes)");
+  }
+  const bool swap = (image.is_bigendian != 0) != HostIsBigEndian();
+  frame->camera = camera;
+  frame->depth_m.resize(static_cast<std::size_t>(image.width) * image.height);
+  float* out = frame->depth_m.data();
+  if (metres && !swap) {
+    for (std::uint32_t v = 0; v < image.height; ++v, out += image.width) {
+      std::memcpy(out, image.data.data() + static_cast<std::size_t>(v) * image.step,
+                  image.width * sizeof(float));
+    }
+    return Status::Ok();
+  }
+  for (int v = 0; v < static_cast<int>(image.height); ++v) {
+    for (int u = 0; u < static_cast<int>(image.width); ++u) {
+      if (metres) {
+        *out++ = ReadPixel<float>(image, u, v, swap);
+      } else {
+        const std::uint16_t mm = ReadPixel<std::uint16_t>(image, u, v, swap);
+        *out++ = mm == 0 ? std::numeric_limits<float>::quiet_NaN() : mm * 0.001f;
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+void ToOctomapMsg(const octomap::OcTree& tree, asu_msgs::Octomap* msg) {
+  msg->binary = true;
+  msg->id = kOcTreeTypeId;
+  msg->resolution = tree.getResolution();
+  const std::vector<signed char> bytes = SerializeBinary(tree);
+  msg->data.assign(bytes.begin(), bytes.end());
+}
+
+Status FromOctomapMsg(const asu_msgs::Octomap& msg, std::unique_ptr<octomap::OcTree>* tree) {
+  if (!msg.binary) return Status::Error("only binary octomaps are supported");
+  if (msg.id != kOcTreeTypeId) return Status::Error("unsupported octree type '" + msg.id + "'");
+  const std::vector<signed char> bytes(msg.data.begin(), msg.data.end());
+  return DeserializeBinary(bytes, msg.resolution, tree);
+}
+
+void ToOccupancyGridMsg(const ObstacleGrid& grid, nav_msgs::OccupancyGrid* msg) {
+  const GridGeometry& g = grid.geometry;
+  msg->info.resolution = static_cast<float>(g.resolution_m);
+  msg->info.width = static_cast<std::uint32_t>(g.width);
+  msg->info.height = static_cast<std::uint32_t>(g.height);
+  msg->info.origin.position.x = g.originXM();
+  msg->info.origin.position.y = g.originYM();
+  msg->info.origin.position.z = 0.0;
+  msg->info.origin.orientation.x = msg->info.origin.orientation.y = 0.0;
+  msg->info.origin.orientation.z = 0.0;
+  msg->info.origin.orientation.w = 1.0;
+  msg->data.assign(grid.cells.begin(), grid.cells.end());
+}
+
+ObstacleGrid FromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg) {
+  ObstacleGrid grid;
+  GridGeometry& g = grid.geometry;
+  g.resolution_m = msg.info.resolution;
+  g.width = static_cast<int>(msg.info.width);
+  g.height = static_cast<int>(msg.info.height);
+  g.min_ix = static_cast<int>(std::lround(msg.info.origin.position.x / g.resolution_m));
+  g.min_iy = static_cast<int>(std::lround(msg.info.origin.position.y / g.resolution_m));
+  grid.cells.assign(msg.data.begin(), msg.data.end());
+  return grid;
+}
+
+void ToDistanceImageMsg(const DistanceField& field, sensor_msgs::Image* msg) {
+  msg->encoding = sensor_msgs::image_encodings::TYPE_32FC1;
+  msg->width = static_cast<std::uint32_t>(field.geometry.width);
+  msg->height = static_cast<std::uint32_t>(field.geometry.height);
+  msg->step = msg->width * sizeof(float);
+  msg->is_bigendian = HostIsBigEndian();
+  msg->data.resize(field.distance_m.size() * sizeof(float));
+  if (!field.distance_m.empty()) {
+    std::memcpy(msg->data.data(), field.distance_m.data(), msg->data.size());
+  }
+}
+
+void ToVoxelCloudMsg(const std::vector<VoxelIndex>& voxels, double voxel_size_m,
+                     sensor_msgs::PointCloud2* msg) {
+  sensor_msgs::PointCloud2Modifier modifier(*msg);
+  modifier.setPointCloud2FieldsByString(1, "xyz");
+  modifier.resize(voxels.size());
+  msg->height = 1;
+  msg->width = static_cast<std::uint32_t>(voxels.size());
+  msg->is_dense = true;
+  sensor_msgs::PointCloud2Iterator<float> x(*msg, "x"), y(*msg, "y"), z(*msg, "z");
+  for (const VoxelIndex& v : voxels) {
+    const Eigen::Vector3d c = VoxelCenter(v, voxel_size_m);
+    *x = static_cast<float>(c.x());
+    *y = static_cast<float>(c.y());
+    *z = static_cast<float>(c.z());
+    ++x;
+    ++y;
+    ++z;
+  }
+}
+
+Isometry3d FromTransformMsg(const geometry_msgs::Transform& msg) {
+  const Eigen::Quaterniond q(msg.rotation.w, msg.rotation.x, msg.rotation.y, msg.rotation.z);
+  return MakeIsometry(Vector3d(msg.translation.x, msg.translation.y, msg.translation.z), q);
+}
+
+}  // namespace asu::occupancy::ros_conv
