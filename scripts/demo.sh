@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The run command (README.md): starts roscore and the simulator with rosrun (no roslaunch), drives
-# the robot through a generated house with a scripted motion while the camera pans, records a
-# rosbag, prints topic rates, writes one RGB, depth and label PNG, and stops everything it started.
+# The run command (README.md): starts roscore, the simulator, TSDF fusion and occupancy mapping with
+# rosrun (no roslaunch), drives the robot through a generated house with a scripted motion while
+# the camera pans, records a rosbag, prints topic rates, writes one RGB, depth and label PNG, saves
+# the fused mesh (PLY) and the OctoMap (.bt), and stops everything it started.
 #   scripts/demo.sh [--seed N] [--duration S] [--out DIR]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -30,6 +31,8 @@ trap asu_stop_all EXIT INT TERM
 asu_start_roscore "$OUT/roscore.log"
 rosparam set /use_sim_time true
 asu_start asu_sim "$OUT/asu_sim.log" rosrun asu_sim asu_sim_node _seed:="$SEED" _real_time_factor:=1.0
+asu_start asu_fusion "$OUT/asu_fusion.log" rosrun asu_fusion asu_fusion_node
+asu_start asu_occupancy "$OUT/asu_occupancy.log" rosrun asu_occupancy asu_occupancy_node
 # Images are large (3.4 MB per frame set): the bag keeps them at 2 Hz, everything else in full.
 for t in rgb/image_raw depth/image_raw semantic/image_raw; do
   asu_start "throttle_${t%%/*}" "$OUT/throttle_${t%%/*}.log" \
@@ -38,10 +41,16 @@ done
 asu_start rosbag "$OUT/rosbag.log" rosbag record -O "$OUT/demo.bag" /clock /tf /tf_static /odom \
   /ground_truth/odom /camera/rgb/camera_info /collisions /cmd_vel /camera/pan_cmd \
   /demo/camera/rgb/image_raw /demo/camera/depth/image_raw /demo/camera/semantic/image_raw \
-  __name:=demo_rosbag
+  /fusion_status /occupancy_status /obstacle_map /frontiers __name:=demo_rosbag
 rosrun asu_sim scripted_driver.py _duration_s:="$DURATION" _snapshot_dir:="$OUT"
+echo
+rosservice call /save_mesh "path: '$OUT/mesh.ply'" || echo "demo.sh: save_mesh failed (see $OUT/asu_fusion.log)" >&2
+rosservice call /save_octomap "path: '$OUT/map.bt'" || echo "demo.sh: save_octomap failed (see $OUT/asu_occupancy.log)" >&2
+echo "last fusion status:"; timeout 5 rostopic echo -n 1 /fusion_status | grep -E "frames_|num_blocks|integrate_ms" || true
+echo "last occupancy status:"; timeout 5 rostopic echo -n 1 /occupancy_status | grep -E "frames_|num_|entropy|insert_ms" || true
 asu_stop_all
 trap - EXIT INT TERM
 echo
 rosbag info "$OUT/demo.bag" | sed -n '1,12p' || true
-echo "demo finished: bag $OUT/demo.bag, images $OUT/{rgb,depth,label}.png, logs in $OUT"
+echo "demo finished: bag $OUT/demo.bag, images $OUT/{rgb,depth,label}.png, mesh $OUT/mesh.ply,"
+echo "  OctoMap $OUT/map.bt, logs in $OUT"
