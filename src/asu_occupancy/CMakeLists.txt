@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS asu_core asu_msgs roscpp std_msgs sensor_msgs nav_msgs
+find_package(catkin REQUIRED COMPONENTS asu_core asu_msgs asu_ros_common roscpp std_msgs sensor_msgs nav_msgs
              message_filters tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)

@@ -8,6 +8,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>asu_core</depend>
   <depend>asu_msgs</depend>
+  <depend>asu_ros_common</depend>
   <depend>eigen</depend>
   <depend>octomap</depend>
   <depend>roscpp</depend>

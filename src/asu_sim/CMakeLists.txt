@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS asu_core asu_msgs roscpp rosgraph_msgs std_msgs std_srvs
+find_package(catkin REQUIRED COMPONENTS asu_core asu_msgs asu_ros_common roscpp rosgraph_msgs std_msgs std_srvs
              geometry_msgs sensor_msgs nav_msgs tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)

@@ -96,25 +96,6 @@ Status ColorFromImageMsg(const sensor_msgs::Image& msg, std::vector<std::uint8_t
   return Status::Ok();
 }
 
-Status CameraFromCameraInfo(const sensor_msgs::CameraInfo& msg, PinholeCamera* camera) {
-  PinholeCamera c;
-  c.width_px = static_cast<int>(msg.width);
-  c.height_px = static_cast<int>(msg.height);
-  c.fx_px = msg.K[0];
-  c.cx_px = msg.K[2];
-  c.fy_px = msg.K[4];
-  c.cy_px = msg.K[5];
-  if (Status s = c.validate(); !s.ok()) return Status::Error("camera_info: " + s.message());
-  *camera = c;
-  return Status::Ok();
-}
-
-Isometry3d IsometryFromTransformMsg(const geometry_msgs::Transform& msg) {
-  return MakeIsometry(
-      Vector3d(msg.translation.x, msg.translation.y, msg.translation.z),
-      Eigen::Quaterniond(msg.rotation.w, msg.rotation.x, msg.rotation.y, msg.rotation.z));
-}
-
 void ToTsdfBlockMsg(const TsdfBlock& block, asu_msgs::TsdfBlock* msg) {
   msg->index = {block.index.x(), block.index.y(), block.index.z()};
   msg->tsdf_m = block.tsdf_m;

@@ -2,19 +2,11 @@
 
 #include <cmath>
 
+#include "asu_ros_common/param_reader.h"
+
 namespace asu::fusion {
-namespace {
 
-// Reads an optional parameter; an existing parameter of the wrong type is an error.
-template <typename T>
-bool Read(const ros::NodeHandle& nh, const std::string& name, T* value, std::string* error) {
-  if (!nh.hasParam(name)) return true;
-  if (nh.getParam(name, *value)) return true;
-  *error = "parameter ~" + name + " has the wrong type";
-  return false;
-}
-
-}  // namespace
+using ros_common::ReadParam;
 
 Status LoadFusionNodeParams(const ros::NodeHandle& nh, FusionNodeParams* p) {
   std::string e;
@@ -23,20 +15,20 @@ Status LoadFusionNodeParams(const ros::NodeHandle& nh, FusionNodeParams* p) {
   double min_weight = p->mesh.min_weight;
   std::string sync = p->sync_policy == SyncPolicy::kExact ? "exact" : "approximate";
   const bool ok =
-      Read(nh, "voxel_size_m", &t.voxel_size_m, &e) &&
-      Read(nh, "block_size_voxels", &t.block_size_voxels, &e) &&
-      Read(nh, "max_weight", &t.max_weight, &e) && Read(nh, "min_depth_m", &t.min_depth_m, &e) &&
-      Read(nh, "max_depth_m", &t.max_depth_m, &e) && Read(nh, "max_blocks", &max_blocks, &e) &&
-      Read(nh, "mesh_min_weight", &min_weight, &e) &&
-      Read(nh, "mesh_skip_truncated_corners", &p->mesh.skip_truncated_corners, &e) &&
-      Read(nh, "map_frame", &p->map_frame, &e) && Read(nh, "tf_timeout_s", &p->tf_timeout_s, &e) &&
-      Read(nh, "sync_policy", &sync, &e) && Read(nh, "sync_queue_size", &p->sync_queue_size, &e) &&
-      Read(nh, "mesh_period_s", &p->mesh_period_s, &e) &&
-      Read(nh, "status_period_s", &p->status_period_s, &e);
+      ReadParam(nh, "voxel_size_m", &t.voxel_size_m, &e) &&
+      ReadParam(nh, "block_size_voxels", &t.block_size_voxels, &e) &&
+      ReadParam(nh, "max_weight", &t.max_weight, &e) && ReadParam(nh, "min_depth_m", &t.min_depth_m, &e) &&
+      ReadParam(nh, "max_depth_m", &t.max_depth_m, &e) && ReadParam(nh, "max_blocks", &max_blocks, &e) &&
+      ReadParam(nh, "mesh_min_weight", &min_weight, &e) &&
+      ReadParam(nh, "mesh_skip_truncated_corners", &p->mesh.skip_truncated_corners, &e) &&
+      ReadParam(nh, "map_frame", &p->map_frame, &e) && ReadParam(nh, "tf_timeout_s", &p->tf_timeout_s, &e) &&
+      ReadParam(nh, "sync_policy", &sync, &e) && ReadParam(nh, "sync_queue_size", &p->sync_queue_size, &e) &&
+      ReadParam(nh, "mesh_period_s", &p->mesh_period_s, &e) &&
+      ReadParam(nh, "status_period_s", &p->status_period_s, &e);
   if (!ok) return Status::Error(e);
   // The truncation follows the voxel size unless it is given.
   t.truncation_distance_m = 3.0 * t.voxel_size_m;
-  if (!Read(nh, "truncation_distance_m", &t.truncation_distance_m, &e)) return Status::Error(e);
+  if (!ReadParam(nh, "truncation_distance_m", &t.truncation_distance_m, &e)) return Status::Error(e);
   if (max_blocks <= 0) return Status::Error("parameter ~max_blocks must be >= 1");
   t.max_blocks = static_cast<std::size_t>(max_blocks);
   if (Status s = t.validate(); !s.ok()) return Status::Error("parameter ~" + s.message());

@@ -8,6 +8,7 @@
 #include "asu_fusion/mesh_io.h"
 #include "asu_fusion/ros/fusion_msg_conversions.h"
 #include "asu_fusion/volume_io.h"
+#include "asu_ros_common/conversions.h"
 
 namespace asu::fusion {
 
@@ -72,7 +73,7 @@ void FusionServer::dropFrame(const std::string& reason) {
 void FusionServer::onFrame(const Image::ConstPtr& depth, const Image::ConstPtr& rgb,
                            const CameraInfo::ConstPtr& info) {
   PinholeCamera camera;
-  if (Status s = CameraFromCameraInfo(*info, &camera); !s.ok()) return dropFrame(s.message());
+  if (Status s = ros_common::CameraFromCameraInfo(*info, &camera); !s.ok()) return dropFrame(s.message());
   auto size_of = [](const auto& m) {
     return std::to_string(m.width) + "x" + std::to_string(m.height);
   };
@@ -92,7 +93,7 @@ void FusionServer::onFrame(const Image::ConstPtr& depth, const Image::ConstPtr& 
     const geometry_msgs::TransformStamped t =
         tf_buffer_.lookupTransform(params_.map_frame, depth->header.frame_id, depth->header.stamp,
                                    ros::Duration(params_.tf_timeout_s));
-    T_map_optical = IsometryFromTransformMsg(t.transform);
+    T_map_optical = ros_common::IsometryFromTransformMsg(t.transform);
   } catch (const tf2::TransformException& e) {
     return dropFrame("no transform " + params_.map_frame + " <- '" + depth->header.frame_id +
                      "' at " + std::to_string(depth->header.stamp.toSec()) + " s: " + e.what());

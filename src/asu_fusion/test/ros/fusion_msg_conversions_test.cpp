@@ -2,6 +2,8 @@
 #include "asu_fusion/ros/fusion_msg_conversions.h"
 
 #include <gtest/gtest.h>
+
+#include "asu_ros_common/conversions.h"
 #include <pcl_conversions/pcl_conversions.h>
 
 #include <cmath>
@@ -83,12 +85,12 @@ TEST(FusionMsgConversions, CameraInfo) {
   info.height = 480;
   info.K = {525.0, 0.0, 319.5, 0.0, 524.0, 239.5, 0.0, 0.0, 1.0};
   PinholeCamera c;
-  ASSERT_TRUE(CameraFromCameraInfo(info, &c).ok());
+  ASSERT_TRUE(ros_common::CameraFromCameraInfo(info, &c).ok());
   EXPECT_EQ(c.width_px, 640);
   EXPECT_DOUBLE_EQ(c.fy_px, 524.0);
   EXPECT_DOUBLE_EQ(c.cy_px, 239.5);
   info.K[0] = 0.0;
-  EXPECT_FALSE(CameraFromCameraInfo(info, &c).ok());
+  EXPECT_FALSE(ros_common::CameraFromCameraInfo(info, &c).ok());
 }
 
 TEST(FusionMsgConversions, TsdfBlockRoundTrip) {
@@ -153,7 +155,7 @@ TEST(FusionMsgConversions, TransformToIsometry) {
   t.translation.x = 1.0;
   t.rotation.z = std::sin(0.25);
   t.rotation.w = std::cos(0.25);
-  const Isometry3d T = IsometryFromTransformMsg(t);
+  const Isometry3d T = ros_common::IsometryFromTransformMsg(t);
   EXPECT_NEAR(YawOf(T), 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(T.translation().x(), 1.0);
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "asu_occupancy/octomap_io.h"
+#include "asu_ros_common/conversions.h"
 
 namespace asu::occupancy::ros_conv {
 namespace {
@@ -37,19 +38,6 @@ T ReadPixel(const sensor_msgs::Image& image, int u, int v, bool swap) {
 
 }  // namespace
 
-Status FromCameraInfo(const sensor_msgs::CameraInfo& msg, PinholeCamera* camera) {
-  PinholeCamera c;
-  c.width_px = static_cast<int>(msg.width);
-  c.height_px = static_cast<int>(msg.height);
-  c.fx_px = msg.K[0];
-  c.fy_px = msg.K[4];
-  c.cx_px = msg.K[2];
-  c.cy_px = msg.K[5];
-  if (Status s = c.validate(); !s.ok()) return Status::Error("camera_info: " + s.message());
-  *camera = c;
-  return Status::Ok();
-}
-
 Status FromDepthImage(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
                       DepthFrame* frame) {
   namespace enc = sensor_msgs::image_encodings;
@@ -60,7 +48,7 @@ Status FromDepthImage(const sensor_msgs::Image& image, const sensor_msgs::Camera
                          "' (32FC1 metres or 16UC1 millimetres)");
   }
   PinholeCamera camera;
-  if (Status s = FromCameraInfo(info, &camera); !s.ok()) return s;
+  if (Status s = ros_common::CameraFromCameraInfo(info, &camera); !s.ok()) return s;
   if (image.width != info.width || image.height != info.height) {
     return Status::Error("depth image is " + std::to_string(image.width) + "x" +
                          std::to_string(image.height) + ", camera_info " +
@@ -167,11 +155,6 @@ void ToVoxelCloudMsg(const std::vector<VoxelIndex>& voxels, double voxel_size_m,
     ++y;
     ++z;
   }
-}
-
-Isometry3d FromTransformMsg(const geometry_msgs::Transform& msg) {
-  const Eigen::Quaterniond q(msg.rotation.w, msg.rotation.x, msg.rotation.y, msg.rotation.z);
-  return MakeIsometry(Vector3d(msg.translation.x, msg.translation.y, msg.translation.z), q);
 }
 
 }  // namespace asu::occupancy::ros_conv

@@ -2,29 +2,14 @@
 
 #include <cmath>
 
+#include "asu_ros_common/param_reader.h"
+
 namespace asu::occupancy {
 namespace {
 
-// Reads an optional parameter; an existing parameter of the wrong type is an error.
-template <typename T>
-bool Read(const ros::NodeHandle& nh, const std::string& name, T* value, std::string* error) {
-  if (!nh.hasParam(name)) return true;
-  if (nh.getParam(name, *value)) return true;
-  *error = "parameter ~" + name + " has the wrong type";
-  return false;
-}
+using ros_common::ReadCountParam;
+using ros_common::ReadParam;
 
-bool ReadSize(const ros::NodeHandle& nh, const std::string& name, std::size_t* value,
-              std::string* error) {
-  int v = static_cast<int>(*value);
-  if (!Read(nh, name, &v, error)) return false;
-  if (v < 0) {
-    *error = "parameter ~" + name + " must be >= 0";
-    return false;
-  }
-  *value = static_cast<std::size_t>(v);
-  return true;
-}
 
 bool NonNegativeFinite(double v) { return v >= 0.0 && std::isfinite(v); }
 
@@ -34,25 +19,25 @@ Status LoadOccupancyNodeParams(const ros::NodeHandle& nh, OccupancyNodeParams* p
   std::string e;
   OccupancyConfig& m = p->map;
   std::string free_ray_mode = FreeRayModeName(m.free_ray_mode);
-  const bool ok = Read(nh, "voxel_size_m", &m.voxel_size_m, &e) &&
-                  Read(nh, "prob_hit", &m.prob_hit, &e) &&
-                  Read(nh, "prob_miss", &m.prob_miss, &e) &&
-                  Read(nh, "clamping_min_prob", &m.clamping_min_prob, &e) &&
-                  Read(nh, "clamping_max_prob", &m.clamping_max_prob, &e) &&
-                  Read(nh, "max_range_m", &m.max_range_m, &e) &&
-                  Read(nh, "nan_clear_range_m", &m.nan_clear_range_m, &e) &&
-                  Read(nh, "free_ray_mode", &free_ray_mode, &e) &&
-                  ReadSize(nh, "max_nodes", &m.max_nodes, &e) &&
-                  Read(nh, "frontier_min_z_m", &m.frontier_min_z_m, &e) &&
-                  Read(nh, "frontier_max_z_m", &m.frontier_max_z_m, &e) &&
-                  Read(nh, "obstacle_min_z_m", &m.obstacle_min_z_m, &e) &&
-                  Read(nh, "obstacle_max_z_m", &m.obstacle_max_z_m, &e) &&
-                  Read(nh, "map_frame", &p->map_frame, &e) &&
-                  Read(nh, "map_publish_rate_hz", &p->map_publish_rate_hz, &e) &&
-                  Read(nh, "octomap_publish_rate_hz", &p->octomap_publish_rate_hz, &e) &&
-                  Read(nh, "tf_timeout_s", &p->tf_timeout_s, &e) &&
-                  Read(nh, "max_frame_age_s", &p->max_frame_age_s, &e) &&
-                  Read(nh, "queue_size", &p->queue_size, &e);
+  const bool ok = ReadParam(nh, "voxel_size_m", &m.voxel_size_m, &e) &&
+                  ReadParam(nh, "prob_hit", &m.prob_hit, &e) &&
+                  ReadParam(nh, "prob_miss", &m.prob_miss, &e) &&
+                  ReadParam(nh, "clamping_min_prob", &m.clamping_min_prob, &e) &&
+                  ReadParam(nh, "clamping_max_prob", &m.clamping_max_prob, &e) &&
+                  ReadParam(nh, "max_range_m", &m.max_range_m, &e) &&
+                  ReadParam(nh, "nan_clear_range_m", &m.nan_clear_range_m, &e) &&
+                  ReadParam(nh, "free_ray_mode", &free_ray_mode, &e) &&
+                  ReadCountParam(nh, "max_nodes", &m.max_nodes, &e) &&
+                  ReadParam(nh, "frontier_min_z_m", &m.frontier_min_z_m, &e) &&
+                  ReadParam(nh, "frontier_max_z_m", &m.frontier_max_z_m, &e) &&
+                  ReadParam(nh, "obstacle_min_z_m", &m.obstacle_min_z_m, &e) &&
+                  ReadParam(nh, "obstacle_max_z_m", &m.obstacle_max_z_m, &e) &&
+                  ReadParam(nh, "map_frame", &p->map_frame, &e) &&
+                  ReadParam(nh, "map_publish_rate_hz", &p->map_publish_rate_hz, &e) &&
+                  ReadParam(nh, "octomap_publish_rate_hz", &p->octomap_publish_rate_hz, &e) &&
+                  ReadParam(nh, "tf_timeout_s", &p->tf_timeout_s, &e) &&
+                  ReadParam(nh, "max_frame_age_s", &p->max_frame_age_s, &e) &&
+                  ReadParam(nh, "queue_size", &p->queue_size, &e);
   if (!ok) return Status::Error(e);
   if (!FreeRayModeFromName(free_ray_mode, &m.free_ray_mode)) {
     return Status::Error("parameter ~free_ray_mode: unknown mode '" + free_ray_mode +

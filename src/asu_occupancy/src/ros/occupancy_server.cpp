@@ -6,6 +6,7 @@
 #include <sensor_msgs/PointCloud2.h>
 
 #include "asu_occupancy/octomap_io.h"
+#include "asu_ros_common/conversions.h"
 #include "asu_occupancy/ros/occupancy_msg_conversions.h"
 
 namespace asu::occupancy {
@@ -80,7 +81,7 @@ bool OccupancyServer::lookupPose(const std_msgs::Header& header, Isometry3d* T_m
   try {
     const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(
         params_.map_frame, header.frame_id, header.stamp, ros::Duration(params_.tf_timeout_s));
-    *T_map_camera = ros_conv::FromTransformMsg(t.transform);
+    *T_map_camera = ros_common::IsometryFromTransformMsg(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {
     *error = "no transform " + params_.map_frame + " <- " + header.frame_id +

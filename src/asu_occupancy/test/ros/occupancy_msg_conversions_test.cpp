@@ -9,6 +9,7 @@
 
 #include "asu_occupancy/map_comparison.h"
 #include "asu_occupancy/occupancy_map.h"
+#include "asu_ros_common/conversions.h"
 
 namespace asu::occupancy {
 namespace {
@@ -159,7 +160,7 @@ TEST(TransformMsg, ToIsometry) {
   t.translation.x = 1.0;
   t.rotation.z = std::sin(0.25);
   t.rotation.w = std::cos(0.25);
-  const Isometry3d T = ros_conv::FromTransformMsg(t);
+  const Isometry3d T = ros_common::IsometryFromTransformMsg(t);
   EXPECT_NEAR(YawOf(T), 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(T.translation().x(), 1.0);
 }

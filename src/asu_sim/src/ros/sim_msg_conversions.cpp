@@ -4,6 +4,8 @@
 
 #include <cstring>
 
+#include "asu_ros_common/conversions.h"
+
 namespace asu::sim::ros_conv {
 namespace {
 
@@ -34,47 +36,8 @@ void ToInstanceImage(const RenderedFrame& frame, sensor_msgs::Image* msg) {
   FillImage(frame, frame.instance_id, 1, sensor_msgs::image_encodings::TYPE_16UC1, msg);
 }
 
-void ToCameraInfo(const PinholeCamera& camera, sensor_msgs::CameraInfo* msg) {
-  msg->width = camera.width_px;
-  msg->height = camera.height_px;
-  msg->distortion_model = "plumb_bob";
-  msg->D.assign(5, 0.0);
-  msg->K = {camera.fx_px, 0, camera.cx_px, 0, camera.fy_px, camera.cy_px, 0, 0, 1};
-  msg->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  msg->P = {camera.fx_px, 0, camera.cx_px, 0, 0, camera.fy_px, camera.cy_px, 0, 0, 0, 1, 0};
-}
-
-PinholeCamera FromCameraInfo(const sensor_msgs::CameraInfo& msg) {
-  PinholeCamera camera;
-  camera.width_px = static_cast<int>(msg.width);
-  camera.height_px = static_cast<int>(msg.height);
-  camera.fx_px = msg.K[0];
-  camera.cx_px = msg.K[2];
-  camera.fy_px = msg.K[4];
-  camera.cy_px = msg.K[5];
-  return camera;
-}
-
-geometry_msgs::Transform ToTransformMsg(const Isometry3d& T) {
-  geometry_msgs::Transform msg;
-  msg.translation.x = T.translation().x();
-  msg.translation.y = T.translation().y();
-  msg.translation.z = T.translation().z();
-  const Eigen::Quaterniond q(T.linear());
-  msg.rotation.x = q.x();
-  msg.rotation.y = q.y();
-  msg.rotation.z = q.z();
-  msg.rotation.w = q.w();
-  return msg;
-}
-
-Isometry3d FromTransformMsg(const geometry_msgs::Transform& msg) {
-  return MakeIsometry(Vector3d(msg.translation.x, msg.translation.y, msg.translation.z),
-                      Eigen::Quaterniond(msg.rotation.w, msg.rotation.x, msg.rotation.y, msg.rotation.z));
-}
-
 void ToOdometry(const Pose2d& pose, double linear_mps, double angular_radps, nav_msgs::Odometry* msg) {
-  const geometry_msgs::Transform t = ToTransformMsg(IsometryFromPose2d(pose));
+  const geometry_msgs::Transform t = ros_common::ToTransformMsg(IsometryFromPose2d(pose));
   msg->pose.pose.position.x = t.translation.x;
   msg->pose.pose.position.y = t.translation.y;
   msg->pose.pose.position.z = 0.0;

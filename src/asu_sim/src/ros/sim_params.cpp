@@ -2,31 +2,12 @@
 
 #include <cmath>
 
+#include "asu_ros_common/param_reader.h"
+
 namespace asu::sim {
-namespace {
 
-// Reads an optional parameter; an existing parameter of the wrong type is an error.
-template <typename T>
-bool Read(const ros::NodeHandle& nh, const std::string& name, T* value, std::string* error) {
-  if (!nh.hasParam(name)) return true;
-  if (nh.getParam(name, *value)) return true;
-  *error = "parameter ~" + name + " has the wrong type";
-  return false;
-}
-
-bool ReadUint64(const ros::NodeHandle& nh, const std::string& name, std::uint64_t* value,
-                std::string* error) {
-  int v = static_cast<int>(*value);
-  if (!Read(nh, name, &v, error)) return false;
-  if (v < 0) {
-    *error = "parameter ~" + name + " must be >= 0";
-    return false;
-  }
-  *value = static_cast<std::uint64_t>(v);
-  return true;
-}
-
-}  // namespace
+using ros_common::ReadCountParam;
+using ros_common::ReadParam;
 
 Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   std::string e;
@@ -35,37 +16,37 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   OdometryNoiseConfig& odom = p->sim.odometry;
   std::string noise_model = DepthNoiseModelName(render.noise.model);
   const bool ok =
-      Read(nh, "scene_file", &p->scene_file, &e) && Read(nh, "seed", &p->seed, &e) &&
-      Read(nh, "target_floor_area_m2", &p->target_floor_area_m2, &e) &&
-      Read(nh, "class_map", &p->class_map, &e) &&
-      Read(nh, "real_time_factor", &p->real_time_factor, &e) &&
-      Read(nh, "odom_rate_hz", &p->odom_rate_hz, &e) &&
-      Read(nh, "clock_step_s", &p->clock_step_s, &e) &&
-      Read(nh, "camera_rate_hz", &p->sim.camera_rate_hz, &e) &&
-      Read(nh, "max_linear_speed_mps", &robot.max_linear_speed_mps, &e) &&
-      Read(nh, "max_angular_speed_radps", &robot.max_angular_speed_radps, &e) &&
-      Read(nh, "max_pan_speed_radps", &robot.max_pan_speed_radps, &e) &&
-      Read(nh, "camera_height_m", &robot.camera_height_m, &e) &&
-      Read(nh, "body_radius_m", &robot.body_radius_m, &e) &&
-      Read(nh, "physics_step_s", &robot.physics_step_s, &e) &&
-      Read(nh, "friction_mu", &robot.friction_mu, &e) &&
-      Read(nh, "width_px", &render.camera.width_px, &e) &&
-      Read(nh, "height_px", &render.camera.height_px, &e) &&
-      Read(nh, "fx_px", &render.camera.fx_px, &e) && Read(nh, "fy_px", &render.camera.fy_px, &e) &&
-      Read(nh, "cx_px", &render.camera.cx_px, &e) && Read(nh, "cy_px", &render.camera.cy_px, &e) &&
-      Read(nh, "min_depth_m", &render.min_depth_m, &e) &&
-      Read(nh, "max_depth_m", &render.max_depth_m, &e) &&
-      Read(nh, "depth_noise_model", &noise_model, &e) &&
-      Read(nh, "depth_noise_sigma_m", &render.noise.sigma_m, &e) &&
-      Read(nh, "kinect_sigma_per_m2", &render.noise.kinect_sigma_per_m2, &e) &&
-      ReadUint64(nh, "noise_seed", &render.noise.seed, &e) &&
-      Read(nh, "odom_wheel_noise_fraction", &odom.wheel_noise_fraction, &e) &&
-      Read(nh, "odom_yaw_drift_radps", &odom.yaw_drift_radps, &e) &&
-      Read(nh, "odom_scale_error_fraction", &odom.scale_error_fraction, &e) &&
-      ReadUint64(nh, "odom_seed", &odom.seed, &e) &&
-      Read(nh, "map_frame", &p->map_frame, &e) && Read(nh, "odom_frame", &p->odom_frame, &e) &&
-      Read(nh, "base_frame", &p->base_frame, &e) && Read(nh, "pan_frame", &p->pan_frame, &e) &&
-      Read(nh, "optical_frame", &p->optical_frame, &e);
+      ReadParam(nh, "scene_file", &p->scene_file, &e) && ReadParam(nh, "seed", &p->seed, &e) &&
+      ReadParam(nh, "target_floor_area_m2", &p->target_floor_area_m2, &e) &&
+      ReadParam(nh, "class_map", &p->class_map, &e) &&
+      ReadParam(nh, "real_time_factor", &p->real_time_factor, &e) &&
+      ReadParam(nh, "odom_rate_hz", &p->odom_rate_hz, &e) &&
+      ReadParam(nh, "clock_step_s", &p->clock_step_s, &e) &&
+      ReadParam(nh, "camera_rate_hz", &p->sim.camera_rate_hz, &e) &&
+      ReadParam(nh, "max_linear_speed_mps", &robot.max_linear_speed_mps, &e) &&
+      ReadParam(nh, "max_angular_speed_radps", &robot.max_angular_speed_radps, &e) &&
+      ReadParam(nh, "max_pan_speed_radps", &robot.max_pan_speed_radps, &e) &&
+      ReadParam(nh, "camera_height_m", &robot.camera_height_m, &e) &&
+      ReadParam(nh, "body_radius_m", &robot.body_radius_m, &e) &&
+      ReadParam(nh, "physics_step_s", &robot.physics_step_s, &e) &&
+      ReadParam(nh, "friction_mu", &robot.friction_mu, &e) &&
+      ReadParam(nh, "width_px", &render.camera.width_px, &e) &&
+      ReadParam(nh, "height_px", &render.camera.height_px, &e) &&
+      ReadParam(nh, "fx_px", &render.camera.fx_px, &e) && ReadParam(nh, "fy_px", &render.camera.fy_px, &e) &&
+      ReadParam(nh, "cx_px", &render.camera.cx_px, &e) && ReadParam(nh, "cy_px", &render.camera.cy_px, &e) &&
+      ReadParam(nh, "min_depth_m", &render.min_depth_m, &e) &&
+      ReadParam(nh, "max_depth_m", &render.max_depth_m, &e) &&
+      ReadParam(nh, "depth_noise_model", &noise_model, &e) &&
+      ReadParam(nh, "depth_noise_sigma_m", &render.noise.sigma_m, &e) &&
+      ReadParam(nh, "kinect_sigma_per_m2", &render.noise.kinect_sigma_per_m2, &e) &&
+      ReadCountParam(nh, "noise_seed", &render.noise.seed, &e) &&
+      ReadParam(nh, "odom_wheel_noise_fraction", &odom.wheel_noise_fraction, &e) &&
+      ReadParam(nh, "odom_yaw_drift_radps", &odom.yaw_drift_radps, &e) &&
+      ReadParam(nh, "odom_scale_error_fraction", &odom.scale_error_fraction, &e) &&
+      ReadCountParam(nh, "odom_seed", &odom.seed, &e) &&
+      ReadParam(nh, "map_frame", &p->map_frame, &e) && ReadParam(nh, "odom_frame", &p->odom_frame, &e) &&
+      ReadParam(nh, "base_frame", &p->base_frame, &e) && ReadParam(nh, "pan_frame", &p->pan_frame, &e) &&
+      ReadParam(nh, "optical_frame", &p->optical_frame, &e);
   if (!ok) return Status::Error(e);
   if (!DepthNoiseModelFromName(noise_model, &render.noise.model)) {
     return Status::Error("parameter ~depth_noise_model: unknown model '" + noise_model +

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "asu_ros_common/conversions.h"
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/ros/sim_msg_conversions.h"
 #include "asu_sim/scene_source.h"
@@ -77,7 +78,7 @@ void SimServer::publishStaticTf() {
   t.header.stamp = ros::Time(sim_->timeS());
   t.header.frame_id = params_.pan_frame;
   t.child_frame_id = params_.optical_frame;
-  t.transform = ros_conv::ToTransformMsg(T_pan_optical());
+  t.transform = ros_common::ToTransformMsg(T_pan_optical());
   static_tf_.sendTransform(t);
 }
 
@@ -113,13 +114,13 @@ void SimServer::publishTf(const ros::Time& stamp) {
   std::vector<geometry_msgs::TransformStamped> tfs(3);
   tfs[0].header.frame_id = params_.map_frame;
   tfs[0].child_frame_id = params_.odom_frame;
-  tfs[0].transform = ros_conv::ToTransformMsg(T_map_base * T_odom_base.inverse());
+  tfs[0].transform = ros_common::ToTransformMsg(T_map_base * T_odom_base.inverse());
   tfs[1].header.frame_id = params_.odom_frame;
   tfs[1].child_frame_id = params_.base_frame;
-  tfs[1].transform = ros_conv::ToTransformMsg(T_odom_base);
+  tfs[1].transform = ros_common::ToTransformMsg(T_odom_base);
   tfs[2].header.frame_id = params_.base_frame;
   tfs[2].child_frame_id = params_.pan_frame;
-  tfs[2].transform = ros_conv::ToTransformMsg(T_base_pan(sim_->config().robot, robot.panRad()));
+  tfs[2].transform = ros_common::ToTransformMsg(T_base_pan(sim_->config().robot, robot.panRad()));
   for (auto& t : tfs) t.header.stamp = stamp;
   tf_.sendTransform(tfs);
 }
@@ -142,7 +143,7 @@ void SimServer::publishCamera(const CameraFrame& frame) {
   publish_image(class_pub_, &ros_conv::ToClassImage);
   publish_image(instance_pub_, &ros_conv::ToInstanceImage);
   sensor_msgs::CameraInfo info;
-  ros_conv::ToCameraInfo(sim_->config().render.camera, &info);
+  ros_common::ToCameraInfo(sim_->config().render.camera, &info);
   info.header = header;
   rgb_info_pub_.publish(info);
   depth_info_pub_.publish(info);

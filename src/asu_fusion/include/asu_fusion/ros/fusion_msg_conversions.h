@@ -5,8 +5,6 @@
 
 #include <asu_msgs/TsdfBlock.h>
 #include <asu_msgs/TsdfBlocks.h>
-#include <geometry_msgs/Transform.h>
-#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
@@ -28,10 +26,7 @@ namespace asu::fusion {
 Status DepthFromImageMsg(const sensor_msgs::Image& msg, std::vector<float>* depth_m);
 // Colour: rgb8 or bgr8, returned as R G B per pixel; any other encoding is an error.
 Status ColorFromImageMsg(const sensor_msgs::Image& msg, std::vector<std::uint8_t>* rgb);
-// Intrinsics from K and the image size (distortion is ignored: rectified images are expected).
-Status CameraFromCameraInfo(const sensor_msgs::CameraInfo& msg, PinholeCamera* camera);
-
-Isometry3d IsometryFromTransformMsg(const geometry_msgs::Transform& msg);
+// camera_info and transforms: asu_ros_common/conversions.h.
 
 void ToTsdfBlockMsg(const TsdfBlock& block, asu_msgs::TsdfBlock* msg);
 // The message's arrays must hold block_size^3 voxels; otherwise an error and *block is unchanged.

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <asu_msgs/Octomap.h>
-#include <geometry_msgs/Transform.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -20,9 +19,6 @@
 #include "asu_occupancy/obstacle_map_2d.h"
 
 namespace asu::occupancy::ros_conv {
-
-// K -> fx, fy, cx, cy; width, height. Distortion is ignored (rectified images expected).
-Status FromCameraInfo(const sensor_msgs::CameraInfo& msg, PinholeCamera* camera);
 
 // A depth image (32FC1 metres or 16UC1 millimetres, REP-118; 16UC1 0 = no return) with its
 // camera. Errors: unsupported encoding, size differing from camera_info, truncated data.
@@ -45,7 +41,5 @@ ObstacleGrid FromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg);
 // Voxel centres as an xyz float32 cloud (unordered, height 1).
 void ToVoxelCloudMsg(const std::vector<VoxelIndex>& voxels, double voxel_size_m,
                      sensor_msgs::PointCloud2* msg);
-
-Isometry3d FromTransformMsg(const geometry_msgs::Transform& msg);
 
 }  // namespace asu::occupancy::ros_conv
