@@ -18,6 +18,8 @@ PACKAGES=(
   libopencv-dev nlohmann-json3-dev
   libpcl-dev libpcl-conversions-dev liboctomap-dev octomap-tools libmessage-filters-dev
   python3-venv
+  # semantic network: training, ONNX export and its check against OpenCV DNN (CPU only)
+  python3-torch python3-onnx python3-opencv
   # tests
   googletest libgtest-dev
   # tools used by the scripts

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Trains the semantic network from scratch, reproducibly (src/asu_semantic/training/):
+#   1. renders and fuses the training and validation houses of training/splits.json with
+#      asu_semantic_dataset (partial volumes along survey trajectories, with ground-truth targets),
+#   2. trains SemNet with PyTorch on the CPU (seeded),
+#   3. exports ONNX and accepts it only if OpenCV DNN reproduces torch (export.py).
+#   scripts/train_semantic.sh [--out DIR] [--data DIR] [--epochs N] [--seed N] [--install]
+#   scripts/train_semantic.sh --smoke      # the whole pipeline on a tiny dataset, in seconds (CI)
+# --install copies the accepted model to src/asu_semantic/model/semnet_v1.onnx (the shipped one).
+# Datasets are resumable: snapshots already written are kept.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+PKG="$ROOT/src/asu_semantic"
+OUT="$ROOT/out/semantic_training"
+OUT_SET=0
+DATA=""
+EPOCHS=24
+SEED=1
+SMOKE=0
+INSTALL=0
+JOBS="${ASU_DATASET_JOBS:-2}"
+while (($#)); do
+  case "$1" in
+    --out) OUT="$2"; OUT_SET=1; shift 2 ;;
+    --data) DATA="$2"; shift 2 ;;
+    --epochs) EPOCHS="$2"; shift 2 ;;
+    --seed) SEED="$2"; shift 2 ;;
+    --smoke) SMOKE=1; shift ;;
+    --install) INSTALL=1; shift ;;
+    -h|--help) sed -n 2,11p "$0"; exit 0 ;;
+    *) echo "train_semantic.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+if ((SMOKE && !OUT_SET)); then
+  OUT="${OUT%/}_smoke"
+fi
+DATA="${DATA:-$OUT/data}"
+if [[ ! -x "$WS/devel/lib/asu_semantic/asu_semantic_dataset" || "${ASU_SKIP_BUILD:-0}" != 1 ]]; then
+  "$ROOT/scripts/build.sh" asu_semantic_dataset >/dev/null
+fi
+DATASET="$WS/devel/lib/asu_semantic/asu_semantic_dataset"
+split_field() {  # split_field SPLIT KEY
+  /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]][sys.argv[3]])" \
+    "$PKG/training/splits.json" "$1" "$2"
+}
+mkdir -p "$OUT" "$DATA"
+
+# make_split SPLIT SEEDS FRAMES SNAPSHOTS: the seed ranges are split over $JOBS processes.
+make_split() {
+  local split="$1" seeds="$2" frames="$3" snaps="$4"
+  local all
+  all=$(/usr/bin/python3 -c "
+import sys
+out = []
+for part in sys.argv[1].split(','):
+    a, _, b = part.partition('-')
+    out += [str(s) for s in range(int(a), int(b or a) + 1)]
+print(' '.join(out))" "$seeds")
+  local pids=() j=0
+  for ((j = 0; j < JOBS; j++)); do
+    local mine
+    mine=$(echo "$all" | tr ' ' '\n' | awk -v j="$j" -v n="$JOBS" 'NR % n == j' | paste -sd, -)
+    [[ -z "$mine" ]] && continue
+    "$DATASET" --seeds "$mine" --split "$split" --out "$DATA" --frames "$frames" \
+      --snapshots "$snaps" > "$OUT/dataset_${split}_$j.log" 2>&1 &
+    pids+=($!)
+  done
+  local failed=0
+  for p in "${pids[@]}"; do wait "$p" || failed=1; done
+  if ((failed)); then
+    echo "train_semantic.sh: dataset generation failed for split $split:" >&2
+    tail -n 5 "$OUT"/dataset_"${split}"_*.log >&2
+    exit 1
+  fi
+  echo "dataset $split: $(ls -d "$DATA/$split"/*/ 2>/dev/null | wc -l) snapshots in $DATA/$split"
+}
+
+if ((SMOKE)); then
+  FRAMES=$(split_field smoke frames); SNAPS=$(split_field smoke snapshots)
+  make_split train "$(split_field smoke train_seeds)" "$FRAMES" "$SNAPS"
+  make_split val "$(split_field smoke val_seeds)" "$FRAMES" "$SNAPS"
+  TRAIN_ARGS=(--epochs 1 --blocks-per-snapshot 12 --val-blocks-per-snapshot 8 --batch 8)
+else
+  make_split train "$(split_field train seeds)" "$(split_field train frames)" "$(split_field train snapshots)"
+  make_split val "$(split_field val seeds)" "$(split_field val frames)" "$(split_field val snapshots)"
+  TRAIN_ARGS=(--epochs "$EPOCHS")
+fi
+/usr/bin/python3 "$PKG/training/train.py" --data "$DATA" --out "$OUT" --seed "$SEED" "${TRAIN_ARGS[@]}" \
+  2>&1 | tee "$OUT/train.log"
+/usr/bin/python3 "$PKG/training/export.py" --checkpoint "$OUT/checkpoint.pt" --onnx "$OUT/semnet.onnx" \
+  --data "$DATA"
+if ((INSTALL)); then
+  if ((SMOKE)); then echo "train_semantic.sh: --install is refused with --smoke" >&2; exit 2; fi
+  cp "$OUT/semnet.onnx" "$PKG/model/semnet_v1.onnx"
+  cp "$OUT/semnet.onnx.check.json" "$PKG/model/semnet_v1.onnx.check.json"
+  cp "$OUT/training.json" "$PKG/model/semnet_v1.training.json"
+  cp "$OUT/history.json" "$PKG/model/semnet_v1.history.json"
+  echo "installed $PKG/model/semnet_v1.onnx (update MODEL_CARD.md with scripts/bench_semantic.sh)"
+fi
+echo "done: $OUT"

@@ -1,0 +1,18 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>asu_semantic</name>
+  <version>0.1.0</version>
+  <description>Per-voxel semantic labelling of the TSDF volume by our own trained 3-D CNN (ONNX, run by OpenCV DNN), recomputed incrementally per block; object instances; training pipeline, dataset tool, benchmark; its ROS node.</description>
+  <maintainer email="dev@asu.local">ASU developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>asu_core</depend>
+  <depend>asu_fusion</depend>
+  <depend>asu_sim</depend>
+  <depend>asu_bench</depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+  <depend>nlohmann-json3-dev</depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+</package>

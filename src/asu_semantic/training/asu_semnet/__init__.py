@@ -1,0 +1,1 @@
+"""Training, export and checking of ASU's semantic network (asu_semantic)."""
