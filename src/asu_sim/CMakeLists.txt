@@ -18,7 +18,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES asu_sim
+  LIBRARIES asu_sim asu_sim_scene asu_sim_world asu_sim_render asu_sim_physics
   CATKIN_DEPENDS asu_core
   DEPENDS EIGEN3
 )

@@ -83,11 +83,56 @@ void EncodeBlockInput(const fusion::TsdfVolume& volume, const BlockIndex& block_
   if (nonfinite_voxels) *nonfinite_voxels = nonfinite;
 }
 
-bool HasSurfaceVoxel(const fusion::TsdfBlock& block, double voxel_size_m) {
-  const int n = static_cast<int>(block.weight.size());
-  for (int i = 0; i < n; ++i)
-    if (IsSurfaceVoxel(block.tsdf_m[i], block.weight[i], voxel_size_m)) return true;
-  return false;
+namespace {
+
+bool Usable(float tsdf_m, float weight) {
+  return weight > 0.0f && std::isfinite(weight) && std::isfinite(tsdf_m);
+}
+
+}  // namespace
+
+int SurfaceMask(const fusion::TsdfVolume& volume, const fusion::TsdfBlock& block,
+                std::uint8_t* mask) {
+  constexpr int s = kBlockSizeVoxels;
+  const double voxel_size_m = volume.config().voxel_size_m;
+  // Neighbouring blocks at the six faces: -x, +x, -y, +y, -z, +z.
+  const BlockIndex offsets[6] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+  const fusion::TsdfBlock* face[6];
+  for (int f = 0; f < 6; ++f) face[f] = volume.findBlock(block.index + offsets[f]);
+  int count = 0;
+  for (int z = 0; z < s; ++z)
+    for (int y = 0; y < s; ++y)
+      for (int x = 0; x < s; ++x) {
+        const int v = x + s * (y + s * z);
+        const float t = block.tsdf_m[v];
+        mask[v] = 0;
+        if (!Usable(t, block.weight[v])) continue;
+        bool surface = IsInSurfaceBand(t, block.weight[v], voxel_size_m);
+        const int c[3] = {x, y, z};
+        for (int f = 0; f < 6 && !surface; ++f) {
+          const int axis = f / 2, dir = (f % 2) ? 1 : -1;
+          int n[3] = {x, y, z};
+          n[axis] += dir;
+          const fusion::TsdfBlock* nb = &block;
+          if (n[axis] < 0 || n[axis] >= s) {
+            nb = face[f];
+            if (!nb) continue;
+            n[axis] = c[axis] + dir - dir * s;  // wraps to the other side of the neighbour
+          }
+          const int u = n[0] + s * (n[1] + s * n[2]);
+          const float tn = nb->tsdf_m[u];
+          if (!Usable(tn, nb->weight[u])) continue;
+          if ((t <= 0.0f) != (tn <= 0.0f) && std::fabs(t) <= std::fabs(tn)) surface = true;
+        }
+        mask[v] = surface ? 1 : 0;
+        count += surface;
+      }
+  return count;
+}
+
+bool HasSurfaceVoxel(const fusion::TsdfVolume& volume, const fusion::TsdfBlock& block) {
+  std::uint8_t mask[kBlockVoxels];
+  return SurfaceMask(volume, block, mask) > 0;
 }
 
 }  // namespace asu::semantic

@@ -25,14 +25,16 @@ double EntropyNats(const float* p) {
 }
 
 // Result of one block from its logits (kNumClasses x kBlockVoxels), keeping the history of `old`.
-void StoreBlock(const fusion::TsdfBlock& tsdf, const float* logits, double voxel_size_m,
-                std::uint64_t update, const SemanticBlock* old, SemanticBlock* out) {
+void StoreBlock(const fusion::TsdfVolume& volume, const fusion::TsdfBlock& tsdf,
+                const float* logits, std::uint64_t update, const SemanticBlock* old,
+                SemanticBlock* out) {
   out->index = tsdf.index;
   out->updated = update;
   out->voxels.clear();
+  std::uint8_t mask[kBlockVoxels];
+  SurfaceMask(volume, tsdf, mask);
   for (int v = 0; v < kBlockVoxels; ++v)
-    if (IsSurfaceVoxel(tsdf.tsdf_m[v], tsdf.weight[v], voxel_size_m))
-      out->voxels.push_back(static_cast<std::uint16_t>(v));
+    if (mask[v]) out->voxels.push_back(static_cast<std::uint16_t>(v));
   const std::size_t n = out->voxels.size();
   out->prob.assign(n * kNumClasses, 0.0f);
   out->prev_prob.assign(n * kNumClasses, 0.0f);
@@ -108,7 +110,6 @@ Status SemanticMap::update(const fusion::TsdfVolume& volume, SemanticUpdateStats
     return Status::Error("the TSDF volume has " + std::to_string(volume.config().block_size_voxels) +
                          "^3 blocks; the network labels 8^3 blocks");
   if (updated) updated->clear();
-  const double voxel_size_m = volume.config().voxel_size_m;
   // Choose the work: blocks to drop, blocks to compute (in block order).
   std::vector<const fusion::TsdfBlock*> work;
   std::vector<BlockIndex> done;
@@ -120,7 +121,7 @@ Status SemanticMap::update(const fusion::TsdfVolume& volume, SemanticUpdateStats
       ++st.nan_blocks_skipped;
       continue;
     }
-    if (!block || !HasSurfaceVoxel(*block, voxel_size_m)) {
+    if (!block || !HasSurfaceVoxel(volume, *block)) {
       auto it = blocks_.find(b);
       if (it != blocks_.end()) {
         surface_voxels_ -= it->second.numVoxels();
@@ -152,7 +153,7 @@ Status SemanticMap::update(const fusion::TsdfVolume& volume, SemanticUpdateStats
     Stopwatch store;
     for (std::size_t j = 0; j < m; ++j) {
       const fusion::TsdfBlock& block = *work[i + j];
-      StoreBlock(block, logits_.data() + j * kNumClasses * kBlockVoxels, voxel_size_m,
+      StoreBlock(volume, block, logits_.data() + j * kNumClasses * kBlockVoxels,
                  update_count_ + 1, findBlock(block.index), &results[i + j]);
     }
     st.store_ms += store.elapsedMs();

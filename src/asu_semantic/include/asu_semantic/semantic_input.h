@@ -33,12 +33,20 @@ constexpr int kInputVoxels = kInputSizeVoxels * kInputSizeVoxels * kInputSizeVox
 constexpr int kInputFloats = kInputChannels * kInputVoxels;
 constexpr int kBlockVoxels = kBlockSizeVoxels * kBlockSizeVoxels * kBlockSizeVoxels;
 
-// A surface voxel (the ones that get labels, and the ones evaluation counts): observed and
-// within kSurfaceBandVoxels voxel sizes of the surface.
+// Surface voxels are the ones that get labels and the ones evaluation counts: observed voxels
+// either within kSurfaceBandVoxels voxel sizes of the surface (IsInSurfaceBand), or on the near
+// side of a zero crossing to an observed 6-neighbour (|tsdf| <= the neighbour's). The second case
+// matters for surfaces seen at grazing angles (the floor, the ceiling): the projective distance
+// stored there is several times the true one, so no voxel may fall inside the band.
 constexpr double kSurfaceBandVoxels = 0.75;
-inline bool IsSurfaceVoxel(float tsdf_m, float weight, double voxel_size_m) {
+inline bool IsInSurfaceBand(float tsdf_m, float weight, double voxel_size_m) {
   return weight > 0.0f && (tsdf_m < 0 ? -tsdf_m : tsdf_m) < kSurfaceBandVoxels * voxel_size_m;
 }
+// Writes 1 (surface) or 0 for the block's kBlockVoxels voxels (linear index order), reading the
+// 6 neighbouring blocks of `volume` at the block's faces; returns the number of surface voxels.
+// Non-finite values are never surface and never make a neighbour one.
+int SurfaceMask(const fusion::TsdfVolume& volume, const fusion::TsdfBlock& block,
+                std::uint8_t* mask);
 
 // True when the volume's geometry is what the network was trained for (8^3 blocks); the
 // voxel size and truncation are taken from the volume (the channels are normalised by them).
@@ -51,6 +59,6 @@ void EncodeBlockInput(const fusion::TsdfVolume& volume, const BlockIndex& block_
                       int* nonfinite_voxels = nullptr);
 
 // True when the block holds at least one surface voxel.
-bool HasSurfaceVoxel(const fusion::TsdfBlock& block, double voxel_size_m);
+bool HasSurfaceVoxel(const fusion::TsdfVolume& volume, const fusion::TsdfBlock& block);
 
 }  // namespace asu::semantic

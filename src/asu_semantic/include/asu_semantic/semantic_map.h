@@ -1,5 +1,5 @@
 // The incremental semantic map: for every TSDF block with a surface voxel, the network's class
-// distribution of each surface voxel (semantic_input.h: IsSurfaceVoxel), and the one before it.
+// distribution of each surface voxel (semantic_input.h: SurfaceMask), and the one before it.
 //
 // Exactness: the network's output for a block depends only on the block's 24^3 cube (the block
 // and its 26 neighbours), so after markChanged(volume, changed) only blocks in the 26-neighbourhood

@@ -1,0 +1,95 @@
+// The training dataset of the semantic network: for one seed, a generated house is surveyed with
+// the noisy simulated Kinect and fused into a TSDF volume; at chosen frame counts (the partial
+// volumes the robot meets online) the whole volume is written with the ground-truth targets of
+// its surface voxels (label_targets.h) as one snapshot folder:
+//   <out_dir>/<split>/s<seed>_f<frames>/
+//     blocks.npy   int32  (K, 3)          block indices (x, y, z), sorted lexicographically
+//     tsdf.npy     int8   (K, 8, 8, 8)    [z][y][x]; -128 unobserved (weight 0), else
+//                                         round(clamp(tsdf_m / truncation_m, -1, 1) * 127)
+//     rgb.npy      uint8  (K, 8, 8, 8, 3) voxel colour (0 where unobserved)
+//     target.npy   uint8  (K, 8, 8, 8)    target class (255 = none)
+//     instance.npy uint16 (K, 8, 8, 8)    target instance (0 = none)
+//     meta.json    the settings and counts ("format": 1)
+// A snapshot is written into a hidden temporary folder and renamed when complete, so a folder
+// with meta.json is always whole; existing snapshots are skipped (the export resumes). The same
+// seed and config give byte-identical files.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "asu_core/status.h"
+#include "asu_fusion/tsdf_volume.h"
+#include "asu_semantic/eval/label_targets.h"
+#include "asu_sim/house_generator.h"
+
+namespace asu::semantic {
+
+constexpr int kDatasetFormat = 1;
+constexpr std::int8_t kUnobservedTsdfCode = -128;
+
+struct DatasetExportConfig {
+  std::string out_dir;  // snapshots go to out_dir/split/
+  std::string split = "train";
+  int frames = 900;                                      // survey trajectory length
+  std::vector<int> snapshot_frames{150, 300, 600, 900};  // ascending, each in [1, frames]
+  double area_min_m2 = 60.0;  // target floor area drawn uniformly in [min, max] from the seed
+  double area_max_m2 = 250.0;
+  double step_m = 0.1;  // survey: distance driven between frames
+  // Survey: the margin kept from obstacles beyond the robot's radius. The house generator's own
+  // path clearance, not the survey's default (0.35 m): 1 m doorways pass a robot of radius
+  // 0.2 m only with a margin below 0.3 m, and a survey confined to one room is not what the
+  // robot meets exploring a house.
+  double survey_clearance_m = sim::HouseConfig().clearance_m;
+  Status validate() const;  // names the offending field
+};
+
+// The target floor area of seed's house: uniform in [min_m2, max_m2], from a fixed hash of seed.
+double FloorAreaForSeed(std::uint32_t seed, double min_m2, double max_m2);
+
+// The folder of one snapshot: out_dir/split/s<seed>_f<frames>.
+std::string SnapshotDir(const DatasetExportConfig& config, std::uint32_t seed, int frames);
+
+// One voxel's tsdf.npy code.
+std::int8_t EncodeTsdf(float tsdf_m, float weight, double truncation_distance_m);
+
+struct SnapshotStats {
+  std::size_t num_blocks = 0;
+  std::size_t observed_voxels = 0;
+  std::size_t surface_voxels = 0;
+  std::size_t target_voxels = 0;
+  std::vector<std::size_t> target_voxels_per_class = std::vector<std::size_t>(kNumClasses, 0);
+};
+
+// Encodes the whole volume and writes the five .npy files into dir (which must exist). Fails on a
+// non-finite TSDF value or weight (naming the block) or a failed write (naming the file).
+Status WriteSnapshotArrays(const fusion::TsdfVolume& volume, const GroundTruthLookup& lookup,
+                           const std::string& dir, SnapshotStats* stats);
+
+struct SceneExportSummary {
+  std::uint32_t seed = 0;
+  double target_floor_area_m2 = 0.0;
+  double floor_area_m2 = 0.0;  // of the generated house (0 when every snapshot existed)
+  double start_moved_m = 0.0;  // how far the survey start was moved into free space
+  int frames_integrated = 0;   // 0 when every snapshot existed already
+  int snapshots_written = 0;
+  int snapshots_skipped = 0;   // found complete already
+  SnapshotStats last;          // the last snapshot written (empty when none was)
+  double seconds = 0.0;        // wall time, of which:
+  double scene_seconds = 0.0;  //   house, survey and ground truth
+  double render_seconds = 0.0;
+  double integrate_seconds = 0.0;
+  double write_seconds = 0.0;  //   encoding and writing the snapshots
+};
+
+// Generates seed's house, surveys and fuses it, and writes its missing snapshots. The survey
+// (asu_bench) keeps a wider clearance than the house generator guarantees at its start pose, so
+// the survey starts at the nearest cell of the largest free region when the house's start pose
+// lies outside it. Errors name the seed (and the frame or file); a snapshot made with other
+// settings is an error, not a skip.
+Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t seed,
+                            SceneExportSummary* summary);
+
+}  // namespace asu::semantic
