@@ -60,3 +60,33 @@ if(CATKIN_ENABLE_TESTING)
                    ${CMAKE_CURRENT_SOURCE_DIR}/../../scripts/train_semantic.sh --smoke
                    --out ${CMAKE_CURRENT_BINARY_DIR}/training_smoke)
 endif()
+
+# ROS adapter (src/ros/), node and their tests. The ROS packages are found by a second
+# find_package(catkin) here, after everything above: catkin_LIBRARIES holds the components of the
+# latest call only, so the core, eval, tools and core tests above stay free of roscpp.
+find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs sensor_msgs geometry_msgs
+             visualization_msgs asu_msgs asu_ros_common)
+include_directories(${catkin_INCLUDE_DIRS})
+file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+add_library(asu_semantic_ros ${ROS_SOURCES})
+target_link_libraries(asu_semantic_ros asu_semantic ${catkin_LIBRARIES})
+add_dependencies(asu_semantic_ros ${catkin_EXPORTED_TARGETS})
+add_executable(asu_semantic_node src/nodes/asu_semantic_node.cpp)
+target_link_libraries(asu_semantic_node asu_semantic_ros)
+install(TARGETS asu_semantic_ros asu_semantic_node
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Message conversions and the TSDF input of the ROS adapter: no roscore.
+  file(GLOB ROS_TESTS CONFIGURE_DEPENDS test/ros/*_test.cpp)
+  catkin_add_gtest(asu_semantic_ros_test ${ROS_TESTS})
+  target_link_libraries(asu_semantic_ros_test asu_semantic_ros ${GTEST_MAIN_LIBRARIES})
+  # The node's ROS face: fed by the simulator and the fusion node; start-up failures.
+  find_package(rostest REQUIRED)
+  file(GLOB ROSTESTS CONFIGURE_DEPENDS test/ros/*.test)
+  foreach(t ${ROSTESTS})
+    add_rostest(${t})
+  endforeach()
+endif()

@@ -13,6 +13,14 @@
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>nlohmann-json3-dev</depend>
+  <depend>roscpp</depend>
+  <depend>roslib</depend>
+  <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>asu_msgs</depend>
+  <depend>asu_ros_common</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>
