@@ -3,6 +3,8 @@
 // figures on the whole test split; this floor only catches a broken or swapped model.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "asu_fusion/tsdf_integrator.h"
 #include "asu_semantic/eval/bench_map_eval.h"
 #include "asu_semantic/eval/bench_scene.h"
@@ -49,6 +51,8 @@ TEST(ShippedModel, LabelsATestHouseAboveTheFloor) {
   const MapConfusionStats stats = AddMapConfusion(volume, map, lookup, &confusion);
   ASSERT_GT(stats.target_voxels, 20000u);
   EXPECT_EQ(stats.unlabelled_targets, 0u);
+  std::printf("shipped model on test house 3000 (400 frames): voxel accuracy %.4f, mean IoU %.4f\n",
+              confusion.accuracy(), confusion.meanIou());
   EXPECT_GE(confusion.accuracy(), kAccuracyFloor) << "mean IoU " << confusion.meanIou();
   EXPECT_GE(confusion.iou(ToId(SemanticClass::kWall)), 0.5);
   EXPECT_GE(confusion.iou(ToId(SemanticClass::kFloor)), 0.5);

@@ -105,6 +105,7 @@ def main(argv=None):
         if not diff <= a.tolerance:
             print(f"export refused: OpenCV differs from torch by {diff:g} > {a.tolerance:g}")
             return 1
+        os.chmod(tmp, 0o644)  # mkstemp makes it private
         os.replace(tmp, a.onnx)
         tmp = None
         with open(a.onnx + ".check.json", "w") as f:

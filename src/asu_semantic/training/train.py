@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Trains SemNet on dataset folders written by asu_semantic_dataset, seeded, CPU only.
 
-  train.py --data DIR --out DIR [--epochs 10] [--blocks-per-snapshot 80] [--seed 1]
+  train.py --data DIR --out DIR [--epochs 12] [--blocks-per-snapshot 160] [--seed 1]
 
 Writes OUT/checkpoint.pt (best validation mean IoU), OUT/history.json (per-epoch loss and metrics)
 and OUT/training.json (arguments, sample counts, class weights, final validation metrics). The
@@ -27,8 +27,8 @@ def parse_args(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--data", required=True, help="dataset root (holds train/ and val/)")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--epochs", type=int, default=10)
-    p.add_argument("--blocks-per-snapshot", type=int, default=80)
+    p.add_argument("--epochs", type=int, default=12)
+    p.add_argument("--blocks-per-snapshot", type=int, default=160)
     p.add_argument("--val-blocks-per-snapshot", type=int, default=120)
     p.add_argument("--batch", type=int, default=32)
     p.add_argument("--lr", type=float, default=2e-3)

@@ -215,11 +215,12 @@ Status WriteSnapshot(const DatasetExportConfig& config, std::uint32_t seed, int 
   return Status::Ok();
 }
 
-// The survey needs its start in free space with its clearance (which may be wider than the one
-// the generator guarantees), in the part of the house it can drive through. When the house's start
-// pose is not in the largest connected free region, the start moves to the nearest cell of that
-// region (ties: the lower cell index). Returns how far it moved (m), or a negative value when no
-// cell is free.
+Status SeedError(std::uint32_t seed, const std::string& what) {
+  return Status::Error("seed " + std::to_string(seed) + ": " + what);
+}
+
+}  // namespace
+
 double PlaceSurveyStart(const sim::RobotConfig& robot, const bench::SurveyConfig& survey,
                         sim::Scene* scene) {
   const sim::FreeSpaceGrid grid = sim::BuildFreeSpaceGrid(
@@ -249,11 +250,6 @@ double PlaceSurveyStart(const sim::RobotConfig& robot, const bench::SurveyConfig
   return std::sqrt(best_d2);
 }
 
-Status SeedError(std::uint32_t seed, const std::string& what) {
-  return Status::Error("seed " + std::to_string(seed) + ": " + what);
-}
-
-}  // namespace
 
 Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t seed,
                             SceneExportSummary* summary) {

@@ -20,10 +20,13 @@
 #include <string>
 #include <vector>
 
+#include "asu_bench/survey_trajectory.h"
 #include "asu_core/status.h"
 #include "asu_fusion/tsdf_volume.h"
 #include "asu_semantic/eval/label_targets.h"
 #include "asu_sim/house_generator.h"
+#include "asu_sim/robot_physics.h"
+#include "asu_sim/scene.h"
 
 namespace asu::semantic {
 
@@ -51,6 +54,14 @@ double FloorAreaForSeed(std::uint32_t seed, double min_m2, double max_m2);
 
 // The folder of one snapshot: out_dir/split/s<seed>_f<frames>.
 std::string SnapshotDir(const DatasetExportConfig& config, std::uint32_t seed, int frames);
+
+// The survey needs its start in free space with its clearance (which may be wider than the one
+// the generator guarantees), in the part of the house it can drive through: when the scene's
+// start pose is not in the largest 4-connected free region for the robot's radius plus
+// survey.clearance_m, it moves to the nearest cell of that region (ties: the lower cell index).
+// Returns how far it moved (m), or a negative value when no cell is free.
+double PlaceSurveyStart(const sim::RobotConfig& robot, const bench::SurveyConfig& survey,
+                        sim::Scene* scene);
 
 // One voxel's tsdf.npy code.
 std::int8_t EncodeTsdf(float tsdf_m, float weight, double truncation_distance_m);

@@ -1,0 +1,42 @@
+// The scenes of the semantic benchmark (asu_semantic_bench), made exactly like the training scenes
+// of the dataset tool (dataset_export.h): the house of a seed with the floor area
+// FloorAreaForSeed draws, the survey with the dataset's step and clearance, its start moved into
+// the largest free region, the Kinect v1 renderer with the seed's depth noise. A Gazebo world
+// (the bookstore) is surveyed the same way.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "asu_bench/survey_trajectory.h"
+#include "asu_core/status.h"
+#include "asu_semantic/eval/dataset_export.h"
+#include "asu_sim/renderer.h"
+#include "asu_sim/robot_physics.h"
+#include "asu_sim/scene.h"
+
+namespace asu::semantic {
+
+struct BenchScene {
+  sim::Scene scene;
+  std::vector<bench::SurveyPose> poses;  // config.frames poses
+  sim::RenderConfig render;              // Kinect v1, Gaussian depth noise seeded with the seed
+  double target_floor_area_m2 = 0.0;     // 0 for worlds
+  double start_moved_m = 0.0;            // how far the survey start was moved into free space
+  std::vector<std::string> report;       // what the scene loader said
+};
+
+// The survey of the dataset tool for `config` (frames, step_m, survey_clearance_m) and seed.
+bench::SurveyConfig BenchSurveyConfig(const DatasetExportConfig& config, std::uint32_t seed);
+
+// Seed's generated house, as ExportSceneSnapshots makes it for `config` (its area range, frames,
+// step and clearance). Errors name the seed.
+Status MakeHouseBenchScene(const DatasetExportConfig& config, std::uint32_t seed, BenchScene* out);
+
+// A scene file or Gazebo world (sim::LoadSceneFromRequest: the class map of model names),
+// surveyed as a house is, with `seed` for the survey and the depth noise. Errors name the path.
+Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& config,
+                           std::uint32_t seed, BenchScene* out);
+
+}  // namespace asu::semantic

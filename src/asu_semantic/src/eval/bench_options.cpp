@@ -1,0 +1,119 @@
+#include "asu_semantic/eval/bench_options.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace asu::semantic {
+
+const char kBenchUsage[] =
+    "usage: asu_semantic_bench [--seeds A-B[,C,...]] [--frames 1500] [--update-every 10]\n"
+    "                          [--model FILE.onnx] [--threads 2] [--window-pairs 2]\n"
+    "                          [--json FILE] [--dump-cubes DIR]\n"
+    "                          [--bookstore FILE.world|none] [--bookstore-frames 1500]\n"
+    "  Seeds default to the \"test\" split of training/splits.json. Exit 0 ok, 1 a run failed,\n"
+    "  2 bad arguments.\n";
+
+namespace {
+
+bool ParseUint(const std::string& text, unsigned long long max, unsigned long long* value) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
+  errno = 0;
+  char* end = nullptr;
+  *value = std::strtoull(text.c_str(), &end, 10);
+  return errno == 0 && *end == '\0' && *value <= max;
+}
+
+Status ParseInt(const std::string& key, const std::string& value, int min, int* out) {
+  unsigned long long n = 0;
+  if (!ParseUint(value, 1000000000ull, &n) || static_cast<long long>(n) < min) {
+    return Status::Error(key + ": expected an integer >= " + std::to_string(min) + ", got '" +
+                         value + "'");
+  }
+  *out = static_cast<int>(n);
+  return Status::Ok();
+}
+
+}  // namespace
+
+bool ParseSeedList(const std::string& text, std::vector<std::uint32_t>* seeds) {
+  std::vector<std::uint32_t> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma - start);
+    const std::size_t dash = item.find('-');
+    unsigned long long a = 0, b = 0;
+    if (!ParseUint(item.substr(0, dash), 0xffffffffull, &a)) return false;
+    b = a;
+    if (dash != std::string::npos && !ParseUint(item.substr(dash + 1), 0xffffffffull, &b)) {
+      return false;
+    }
+    if (b < a || b - a > 1000000ull) return false;
+    for (unsigned long long s = a; s <= b; ++s) out.push_back(static_cast<std::uint32_t>(s));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  *seeds = out;
+  return true;
+}
+
+Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string key = argv[i];
+    if (key == "--help" || key == "-h") {
+      o->help = true;
+      return Status::Ok();
+    }
+    if (key.rfind("--", 0) != 0) return Status::Error(key + ": unknown argument");
+    if (i + 1 >= argc) return Status::Error(key + ": needs a value");
+    const std::string value = argv[++i];
+    Status s = Status::Ok();
+    if (key == "--seeds") {
+      if (!ParseSeedList(value, &o->seeds)) {
+        s = Status::Error(key + ": expected A-B[,C-D,E,...], got '" + value + "'");
+      }
+    } else if (key == "--frames") {
+      s = ParseInt(key, value, 1, &o->frames);
+    } else if (key == "--update-every") {
+      s = ParseInt(key, value, 1, &o->update_every);
+    } else if (key == "--threads") {
+      s = ParseInt(key, value, 1, &o->threads);
+    } else if (key == "--window-pairs") {
+      s = ParseInt(key, value, 0, &o->window_pairs);
+    } else if (key == "--bookstore-frames") {
+      s = ParseInt(key, value, 1, &o->bookstore_frames);
+    } else if (key == "--model") {
+      o->model_path = value;
+    } else if (key == "--json") {
+      o->json_path = value;
+    } else if (key == "--dump-cubes") {
+      o->dump_dir = value;
+    } else if (key == "--bookstore") {
+      o->bookstore_path = value;
+    } else {
+      s = Status::Error(key + ": unknown option");
+    }
+    if (!s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+Status ReadTestSeeds(const std::string& splits_path, std::vector<std::uint32_t>* seeds) {
+  std::ifstream in(splits_path);
+  if (!in) return Status::Error(splits_path + ": cannot open (pass --seeds)");
+  try {
+    nlohmann::json j;
+    in >> j;
+    const std::string text = j.at("test").at("seeds").get<std::string>();
+    if (!ParseSeedList(text, seeds)) {
+      return Status::Error(splits_path + ": test.seeds '" + text + "' is not A-B[,C,...]");
+    }
+  } catch (const std::exception& e) {
+    return Status::Error(splits_path + ": no test.seeds string (" + e.what() + ")");
+  }
+  return Status::Ok();
+}
+
+}  // namespace asu::semantic

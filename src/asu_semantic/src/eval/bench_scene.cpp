@@ -1,0 +1,79 @@
+#include "asu_semantic/eval/bench_scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "asu_sim/house_generator.h"
+#include "asu_sim/navigability.h"
+#include "asu_sim/scene_source.h"
+
+namespace asu::semantic {
+
+namespace {
+
+Status SeedError(std::uint32_t seed, const std::string& what) {
+  return Status::Error("seed " + std::to_string(seed) + ": " + what);
+}
+
+// Start placement, trajectory and renderer of a loaded scene; `what` names it in errors.
+Status Survey(const DatasetExportConfig& config, std::uint32_t seed, const std::string& what,
+              BenchScene* out) {
+  const bench::SurveyConfig survey = BenchSurveyConfig(config, seed);
+  if (Status s = survey.validate(); !s.ok())
+    return Status::Error(what + ": survey: " + s.message());
+  const sim::RobotConfig robot;
+  out->start_moved_m = PlaceSurveyStart(robot, survey, &out->scene);
+  if (out->start_moved_m < 0.0) {
+    return Status::Error(what + ": survey: no free space with clearance " +
+                         std::to_string(survey.clearance_m) + " m");
+  }
+  out->poses.clear();
+  if (Status s = bench::MakeSurveyTrajectory(out->scene, robot, survey, &out->poses); !s.ok()) {
+    return Status::Error(what + ": survey trajectory: " + s.message());
+  }
+  out->render = sim::RenderConfig();
+  out->render.noise.seed = seed;
+  if (Status s = out->render.validate(); !s.ok()) {
+    return Status::Error(what + ": render: " + s.message());
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+bench::SurveyConfig BenchSurveyConfig(const DatasetExportConfig& config, std::uint32_t seed) {
+  bench::SurveyConfig survey;
+  survey.num_frames = config.frames;
+  survey.seed = seed;
+  survey.step_m = config.step_m;
+  survey.clearance_m = config.survey_clearance_m;
+  return survey;
+}
+
+Status MakeHouseBenchScene(const DatasetExportConfig& config, std::uint32_t seed, BenchScene* out) {
+  *out = BenchScene();
+  out->target_floor_area_m2 = FloorAreaForSeed(seed, config.area_min_m2, config.area_max_m2);
+  sim::HouseConfig house;
+  house.min_floor_area_m2 = config.area_min_m2;
+  house.max_floor_area_m2 = config.area_max_m2;
+  house.target_floor_area_m2 = out->target_floor_area_m2;
+  if (Status s = house.validate(); !s.ok()) return SeedError(seed, "house: " + s.message());
+  if (Status s = sim::GenerateHouse(house, seed, &out->scene); !s.ok()) {
+    return SeedError(seed, "house generation: " + s.message());
+  }
+  out->report.push_back("generated house seed " + std::to_string(seed) + ": " +
+                        std::to_string(out->scene.rooms.size()) + " rooms, " +
+                        std::to_string(out->scene.objects.size()) + " objects");
+  return Survey(config, seed, "seed " + std::to_string(seed), out);
+}
+
+Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& config,
+                           std::uint32_t seed, BenchScene* out) {
+  *out = BenchScene();
+  sim::SceneRequest request;
+  request.path = path;
+  if (Status s = sim::LoadSceneFromRequest(request, &out->scene, &out->report); !s.ok()) return s;
+  return Survey(config, seed, path, out);
+}
+
+}  // namespace asu::semantic
