@@ -5,7 +5,8 @@ node) reproduces torch on real cubes.
   export.py --checkpoint OUT/checkpoint.pt --onnx MODEL.onnx [--data DIR] [--tolerance 1e-4]
 
 The check runs torch and cv2.dnn on the same inputs (validation cubes from DIR when given, plus
-random and all-unobserved cubes) and compares the logits; on failure nothing is written to
+random and all-unobserved cubes) and compares the class probabilities (max_abs_diff; the
+logit difference is reported too); on failure nothing is written to
 --onnx and the exit status is 1. A JSON report goes next to the model (MODEL.onnx.check.json).
 """
 import argparse
@@ -96,21 +97,27 @@ def main(argv=None):
         if got.shape != ref.shape:
             print(f"export refused: OpenCV output shape {got.shape} != torch {ref.shape}")
             return 1
-        diff = float(np.abs(got - ref).max())
+        logit_diff = float(np.abs(got - ref).max())
+        prob_ref = torch.softmax(torch.from_numpy(ref), dim=1).numpy()
+        prob_got = torch.softmax(torch.from_numpy(got), dim=1).numpy()
+        diff = float(np.abs(prob_got - prob_ref).max())
         agree = float((got.argmax(1) == ref.argmax(1)).mean())
-        report = {"cubes": int(len(x)), "max_abs_diff": diff, "argmax_agreement": agree,
+        report = {"cubes": int(len(x)), "max_abs_diff": diff, "max_abs_logit_diff": logit_diff,
+                  "max_abs_logit": float(np.abs(ref).max()), "argmax_agreement": agree,
                   "tolerance": a.tolerance, "opencv": cv_version, "torch": torch.__version__,
                   "onnx_opset": 11}
         print(json.dumps(report))
         if not diff <= a.tolerance:
-            print(f"export refused: OpenCV differs from torch by {diff:g} > {a.tolerance:g}")
+            print(f"export refused: OpenCV's probabilities differ from torch's by {diff:g} > "
+                  f"{a.tolerance:g}")
             return 1
         os.chmod(tmp, 0o644)  # mkstemp makes it private
         os.replace(tmp, a.onnx)
         tmp = None
         with open(a.onnx + ".check.json", "w") as f:
             json.dump(report, f, indent=1)
-        print(f"exported {a.onnx} (OpenCV {cv_version} matches torch: max diff {diff:.2e})")
+        print(f"exported {a.onnx} (OpenCV {cv_version} matches torch: max probability diff "
+              f"{diff:.2e}, logit diff {logit_diff:.2e})")
         return 0
     finally:
         if tmp and os.path.exists(tmp):

@@ -8,7 +8,7 @@
 namespace asu::semantic {
 
 const char kBenchUsage[] =
-    "usage: asu_semantic_bench [--seeds A-B[,C,...]] [--frames 1500] [--update-every 10]\n"
+    "usage: asu_semantic_bench [--seeds A-B[,C,...]] [--frames 1500] [--update-every 15]\n"
     "                          [--model FILE.onnx] [--threads 2] [--window-pairs 2]\n"
     "                          [--json FILE] [--dump-cubes DIR]\n"
     "                          [--bookstore FILE.world|none] [--bookstore-frames 1500]\n"

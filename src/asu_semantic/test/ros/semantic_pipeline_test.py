@@ -27,12 +27,11 @@ FLOOR_ID = 2
 # 0.075 m) holds no floor voxels, only wall and furniture bases: with 0.08 m even perfect labels
 # would give a floor fraction of about 0.4 in one_room.yaml.
 FLOOR_MAX_Z_M = 0.05
-# TUNE ME once the trained model (model/semnet_v1.onnx) is shipped: the fraction of the cloud's
-# points below FLOOR_MAX_Z_M that must be labelled floor. This is the one assertion that a bad
-# model fails; a randomly initialised model is expected to fail it. The simulator's ground truth
-# labels of the same points reach 0.85 to 0.98 here (wall and furniture bases make the rest; the
-# test logs and checks this bound), so 1.0 is out of reach.
-FLOOR_FRACTION_MIN = 0.6
+# The fraction of the cloud's points below FLOOR_MAX_Z_M that must be labelled floor: the one
+# assertion that a bad model fails (a randomly initialised one scores 0.0). The shipped model
+# scores 0.98 here; the simulator's ground-truth labels of the same points reach 0.85 to 0.98
+# (wall and furniture bases make the rest; the test logs and checks this bound).
+FLOOR_FRACTION_MIN = 0.8
 GROUND_TRUTH_FLOOR_FRACTION_MIN = 0.7  # keeps the scene and FLOOR_MAX_Z_M meaningful
 PAN_TARGET_RAD = 3.0  # camera/pan_cmd: look back
 PAN_SETTLE_S = 6.0  # simulated seconds for the turn and its fusion
@@ -229,7 +228,7 @@ class SemanticPipelineTest(unittest.TestCase):
         self.assertEqual(len(adds), 2 * len(objects.objects))
         self.assertEqual(sorted(m.id for m in adds if m.type == Marker.CUBE), ids)
 
-        # 4. The floor (z < FLOOR_MAX_Z_M) is labelled floor. TUNE FLOOR_FRACTION_MIN (top of file).
+        # 4. The floor (z < FLOOR_MAX_Z_M) is labelled floor. FLOOR_FRACTION_MIN: top of file.
         # The camera turns to look back first, so that the map holds two views of the room.
         pan_start = rospy.get_rostime()
         for _ in range(5):

@@ -12,7 +12,7 @@ namespace asu::semantic {
 struct BenchOptions {
   std::vector<std::uint32_t> seeds;  // empty = the "test" seeds of training/splits.json
   int frames = 1500;                 // survey length per house (as in training)
-  int update_every = 10;             // fused frames per online semantic update
+  int update_every = 15;  // fused frames per online update: the node's 0.5 s period at 30 Hz
   int threads = 2;                   // OpenCV threads of the online and incremental parts
   int window_pairs = 2;              // incremental/full window pairs per house and overlap
   std::string model_path;            // the .onnx
