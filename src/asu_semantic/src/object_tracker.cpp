@@ -176,6 +176,13 @@ std::vector<ClassId> DefaultObjectClasses() {
   return classes;
 }
 
+ObjectTrackerConfig TunedObjectTrackerConfig() {
+  ObjectTrackerConfig config;
+  config.min_voxels = 120;
+  config.min_confidence = 0.7f;
+  return config;
+}
+
 Status ObjectTrackerConfig::validate() const {
   if (object_classes.empty()) return Status::Error("object_classes: must not be empty");
   std::array<bool, kNumClasses> seen{};
@@ -187,6 +194,8 @@ Status ObjectTrackerConfig::validate() const {
     seen[c] = true;
   }
   if (min_voxels < 1) return Status::Error("min_voxels: must be >= 1");
+  if (!(min_confidence >= 0.0f && min_confidence <= 1.0f))
+    return Status::Error("min_confidence: must be in [0, 1]");
   if (connectivity != 6 && connectivity != 18 && connectivity != 26)
     return Status::Error("connectivity: must be 6, 18 or 26, got " + std::to_string(connectivity));
   if (!(fallback_box_iou > 0.0 && fallback_box_iou <= 1.0))
@@ -265,7 +274,8 @@ Status ObjectTracker::update(const std::vector<LabeledVoxel>& voxels, double vox
   out.num_object_voxels = static_cast<int>(object_voxels.size());
   out.num_components = static_cast<int>(components.size());
   for (Component& c : components) {
-    c.kept = c.num_voxels >= config_.min_voxels;
+    c.kept = c.num_voxels >= config_.min_voxels &&
+             c.confidence_sum >= static_cast<double>(config_.min_confidence) * c.num_voxels;
     out.num_dropped_components += c.kept ? 0 : 1;
   }
 

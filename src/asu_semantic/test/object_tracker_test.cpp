@@ -169,6 +169,25 @@ TEST(ObjectTracker, ComponentsBelowMinVoxelsAreDropped) {
   EXPECT_EQ(tracker.instanceAt({11, 0, 0}), 0u);
 }
 
+TEST(ObjectTracker, ComponentsBelowMinConfidenceAreDropped) {
+  std::vector<LabeledVoxel> v;
+  AddBox(&v, {0, 0, 0}, {4, 4, 4}, kChair, 0.9f);     // 125 voxels, confident: kept
+  AddBox(&v, {10, 0, 0}, {14, 4, 4}, kChair, 0.55f);  // 125 voxels, mean 0.55: dropped
+  AddBox(&v, {20, 0, 0}, {24, 4, 3}, kTable, 0.55f);  // mean 0.64 with the layer above
+  AddBox(&v, {20, 0, 4}, {24, 4, 4}, kTable, 1.0f);
+  ObjectTrackerConfig config;
+  config.min_confidence = 0.6f;
+  ObjectTracker tracker{config};
+  const ObjectUpdate u = Update(&tracker, v);
+  ASSERT_EQ(u.instances.size(), 2u);
+  EXPECT_EQ(u.instances[0].class_id, kChair);
+  EXPECT_EQ(u.instances[1].class_id, kTable);
+  EXPECT_EQ(u.num_dropped_components, 1);
+  EXPECT_EQ(tracker.instanceAt({12, 2, 2}), 0u);
+  config.min_confidence = 1.5f;
+  EXPECT_NE(config.validate().message().find("min_confidence"), std::string::npos);
+}
+
 TEST(ObjectTracker, IdStaysWhileAnObjectGrows) {
   ObjectTracker tracker{ObjectTrackerConfig()};
   std::vector<LabeledVoxel> v;

@@ -130,7 +130,8 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
   figures->online_scoring_exact =
       figures->online_scoring_exact && SameCounts(scored.confusion(), cm);
   ObjectScores objects;
-  if (Status s = ScoreObjects(map, targets, gt, kObjectMatchIou, &objects); !s.ok()) {
+  if (Status s = ScoreObjects(map, targets, gt, kObjectMatchIou, TunedObjectTrackerConfig(),
+                                 &objects); !s.ok()) {
     return Status::Error(where + s.message());
   }
   figures->objects.predicted += objects.matched.predicted;

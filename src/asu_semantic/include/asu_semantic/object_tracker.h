@@ -3,7 +3,8 @@
 //
 // Each update takes the labelled surface voxels of the whole map. Voxels of object classes are
 // grouped into connected components (6-, 18- or 26-connectivity) of one class; components with
-// fewer than min_voxels voxels are dropped. Ids are carried over from the previous update:
+// fewer than min_voxels voxels, or a mean confidence below min_confidence, are dropped. Ids are
+// carried over from the previous update:
 //   1. Voxel overlap: previous instances are visited in ascending id order (oldest first); each
 //      gives its id to the not yet matched component of its class with which it shares the most
 //      voxels (ties: the component whose first voxel comes first in (x, y, z) lexicographic
@@ -43,12 +44,20 @@ std::vector<ClassId> DefaultObjectClasses();
 struct ObjectTrackerConfig {
   std::vector<ClassId> object_classes = DefaultObjectClasses();  // unique, in 1..kNumClasses-1
   int min_voxels = 40;            // smaller components are not objects (>= 1)
+  // Components whose mean voxel confidence is below this are not objects either (in [0, 1]):
+  // small misclassified patches on walls and furniture are mostly of low confidence.
+  float min_confidence = 0.0f;
   int connectivity = 26;          // 6 (faces), 18 (faces, edges) or 26 (faces, edges, corners)
   double fallback_box_iou = 0.3;  // in (0, 1]; see step 2 above
 
   // Ok, or an error naming the offending field.
   Status validate() const;
 };
+
+// The filter the node and the benchmark use: min_voxels 120, min_confidence 0.7, chosen on the
+// validation houses (2000-2003, never the test houses) with asu_semantic_object_sweep: object
+// precision 0.89 and recall 0.90 there, against 0.62 and 0.92 for the plain defaults.
+ObjectTrackerConfig TunedObjectTrackerConfig();
 
 struct ObjectInstance {
   ObjectId id = 0;
@@ -72,7 +81,7 @@ struct ObjectUpdate {
   std::vector<ObjectId> changed_ids;
   int num_object_voxels = 0;       // input voxels of object classes
   int num_components = 0;          // connected components found, dropped ones included
-  int num_dropped_components = 0;  // components smaller than min_voxels
+  int num_dropped_components = 0;  // components below min_voxels or min_confidence
 };
 
 // Intersection over union of two axis-aligned boxes; 0 when either is empty or they are

@@ -110,8 +110,10 @@ std::vector<GroundTruthObject> ObservedGroundTruthObjects(
 }
 
 Status ScoreObjects(const SemanticMap& map, const std::vector<ObservedTarget>& targets,
-                    const sim::GroundTruthGrid& gt, double iou_threshold, ObjectScores* out) {
-  ObjectTracker tracker{ObjectTrackerConfig()};
+                    const sim::GroundTruthGrid& gt, double iou_threshold,
+                    const ObjectTrackerConfig& tracker_config, ObjectScores* out) {
+  if (Status s = tracker_config.validate(); !s.ok()) return Status::Error("object tracker: " + s.message());
+  ObjectTracker tracker{tracker_config};
   ObjectUpdate objects;
   if (Status s = tracker.update(MapLabeledVoxels(map, kBlockSizeVoxels), gt.voxel_size_m, &objects);
       !s.ok()) {
@@ -119,7 +121,6 @@ Status ScoreObjects(const SemanticMap& map, const std::vector<ObservedTarget>& t
   }
   ObjectEvalConfig observed;
   observed.object_classes = tracker.config().object_classes;
-  observed.min_gt_voxels = tracker.config().min_voxels;
   out->matched =
       MatchObjects(objects.instances,
                    ObservedGroundTruthObjects(targets, gt.voxel_size_m, observed), iou_threshold)

@@ -46,7 +46,14 @@ Status LoadSemanticNodeParams(const ros::NodeHandle& nh, SemanticNodeParams* p) 
                   ReadParam(nh, "objects_period_s", &p->objects_period_s, &e) &&
                   ReadParam(nh, "object_min_voxels", &p->objects.min_voxels, &e) &&
                   ReadParam(nh, "frame_id", &p->frame_id, &e);
+  double min_confidence = p->objects.min_confidence;
+  if (ok && !ReadParam(nh, "object_min_confidence", &min_confidence, &e)) return Status::Error(e);
   if (!ok) return Status::Error(e);
+  if (!(min_confidence >= 0.0 && min_confidence <= 1.0)) {
+    return Status::Error("parameter ~object_min_confidence must be in [0, 1], got " +
+                         std::to_string(min_confidence));
+  }
+  p->objects.min_confidence = static_cast<float>(min_confidence);
   // SemanticModelConfig names its fields ("max_batch_blocks: must be in ..."), as do the others.
   if (Status s = p->model.validate(); !s.ok()) return Status::Error("parameter ~" + s.message());
   if (Status s = p->map.validate(); !s.ok()) return Status::Error("parameter ~" + s.message());

@@ -71,12 +71,14 @@ struct ObjectScores {
   IdentifiedObjects identified;
 };
 
-// The object figures of a fully scanned map: ObjectTracker (default config) on every labelled
+// The object figures of a fully scanned map: ObjectTracker (with `tracker`) on every labelled
 // voxel -> predicted instances, matched by MatchObjects at iou_threshold against
-// ObservedGroundTruthObjects(targets) with the tracker's min_voxels; and CountIdentifiedObjects
-// on the whole ground truth `gt`. Errors are the tracker's.
+// ObservedGroundTruthObjects(targets) (ObjectEvalConfig's defaults: at least 40 observed target
+// voxels, whatever the tracker keeps); and CountIdentifiedObjects on the whole ground truth `gt`.
+// Errors are the tracker's.
 Status ScoreObjects(const SemanticMap& map, const std::vector<ObservedTarget>& targets,
-                    const sim::GroundTruthGrid& gt, double iou_threshold, ObjectScores* out);
+                    const sim::GroundTruthGrid& gt, double iou_threshold,
+                    const ObjectTrackerConfig& tracker, ObjectScores* out);
 
 // Every surface voxel of the map with its label and that label's probability (tracker input).
 std::vector<LabeledVoxel> MapLabeledVoxels(const SemanticMap& map, int block_size_voxels);

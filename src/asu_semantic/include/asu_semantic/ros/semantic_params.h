@@ -18,7 +18,8 @@ struct SemanticNodeParams {
   SemanticModelConfig
       model;  // ~model_path (default: DefaultModelPath()), ~max_batch_blocks, ~num_threads
   SemanticMapConfig map;          // ~max_blocks_per_update (0 = all dirty blocks)
-  ObjectTrackerConfig objects;    // ~object_min_voxels
+  // ~object_min_voxels, ~object_min_confidence (defaults: TunedObjectTrackerConfig())
+  ObjectTrackerConfig objects = TunedObjectTrackerConfig();
   double update_period_s = 0.5;   // the update timer (ROS time: sim time under /use_sim_time)
   bool publish_cloud = true;      // semantic/cloud on or off
   double cloud_period_s = 2.0;    // semantic/cloud at most this often
