@@ -20,6 +20,10 @@ PACKAGES=(
   python3-venv
   # semantic network: training, ONNX export and its check against OpenCV DNN (CPU only)
   python3-torch python3-onnx python3-opencv
+  # telemetry (asu_telemetry): LCM with lcm-gen, lcm-logger, lcm-logplayer; node health through
+  # diagnostic_updater; report plots drawn headless by matplotlib
+  liblcm-dev liblcm-bin libglib2.0-dev libdiagnostic-updater-dev python3-diagnostic-msgs
+  python3-matplotlib
   # tests
   googletest libgtest-dev
   # tools used by the scripts

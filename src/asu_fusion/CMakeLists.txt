@@ -6,7 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS asu_core asu_msgs asu_ros_common roscpp std_msgs sensor_msgs
-             geometry_msgs visualization_msgs message_filters tf2_ros pcl_conversions)
+             geometry_msgs visualization_msgs message_filters tf2_ros pcl_conversions
+             diagnostic_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common io)
 

@@ -16,6 +16,8 @@
   <depend>visualization_msgs</depend>
   <depend>message_filters</depend>
   <depend>tf2_ros</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>pcl_conversions</depend>
   <depend>eigen</depend>
   <depend>libpcl-all-dev</depend>

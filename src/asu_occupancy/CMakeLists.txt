@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS asu_core asu_msgs asu_ros_common roscpp std_msgs sensor_msgs nav_msgs
-             message_filters tf2_ros)
+             message_filters tf2_ros diagnostic_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 
@@ -22,7 +22,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OCTO
 # ROS-free core (src/*.cpp): links asu_core and OctoMap only.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(asu_occupancy ${CORE_SOURCES})
-target_link_libraries(asu_occupancy asu_core ${OCTOMAP_LIBRARIES})
+target_link_libraries(asu_occupancy ${asu_core_LIBRARIES} ${OCTOMAP_LIBRARIES})
 # Lets the compiler inline the ray caster's per-pixel helpers within the shared library.
 target_compile_options(asu_occupancy PRIVATE -fno-semantic-interposition)
 

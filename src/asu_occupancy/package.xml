@@ -17,6 +17,8 @@
   <depend>nav_msgs</depend>
   <depend>message_filters</depend>
   <depend>tf2_ros</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>asu_sim</test_depend>

@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS asu_core asu_msgs asu_ros_common roscpp rosgraph_msgs std_msgs std_srvs
-             geometry_msgs sensor_msgs nav_msgs tf2_ros)
+             geometry_msgs sensor_msgs nav_msgs tf2_ros diagnostic_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(sdformat12 REQUIRED)

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   auto volume = std::make_unique<asu::fusion::TsdfVolume>(params.tsdf);
-  asu::fusion::FusionServer server(nh, params, std::move(volume));
+  asu::fusion::FusionServer server(nh, nh_private, params, std::move(volume));
   ros::spin();
   return 0;
 }

@@ -12,13 +12,14 @@
 
 namespace asu::fusion {
 
-FusionServer::FusionServer(ros::NodeHandle nh, FusionNodeParams params,
+FusionServer::FusionServer(ros::NodeHandle nh, ros::NodeHandle nh_private, FusionNodeParams params,
                            std::unique_ptr<TsdfVolume> volume)
     : nh_(nh),
       params_(std::move(params)),
       volume_(std::move(volume)),
       extractor_(params_.mesh),
-      tf_listener_(tf_buffer_) {
+      tf_listener_(tf_buffer_),
+      diagnostics_(nh_, nh_private) {
   const int q = params_.sync_queue_size;
   depth_sub_.subscribe(nh_, "camera/depth/image_raw", q);
   rgb_sub_.subscribe(nh_, "camera/rgb/image_raw", q);
@@ -50,6 +51,7 @@ FusionServer::FusionServer(ros::NodeHandle nh, FusionNodeParams params,
       nh_.createTimer(ros::Duration(params_.status_period_s), &FusionServer::onStatusTimer, this);
 
   status_.max_blocks = static_cast<std::uint32_t>(volume_->config().max_blocks);
+  diagnostics_.setBlocks(volume_->numBlocks(), volume_->config().max_blocks);
   status_.num_blocks = static_cast<std::uint32_t>(volume_->numBlocks());
   if (volume_->numBlocks() > 0) {
     extractor_.rebuildAll(*volume_);
@@ -62,7 +64,8 @@ FusionServer::FusionServer(ros::NodeHandle nh, FusionNodeParams params,
       params_.map_frame.c_str());
 }
 
-void FusionServer::dropFrame(const std::string& reason) {
+void FusionServer::dropFrame(FrameProblem problem, const std::string& reason) {
+  diagnostics_.frameDropped(problem, reason);
   ++status_.frames_dropped;
   status_.last_error = reason;
   ROS_ERROR_THROTTLE(2.0, "asu_fusion: frame dropped (%lu so far): %s",
@@ -72,21 +75,28 @@ void FusionServer::dropFrame(const std::string& reason) {
 
 void FusionServer::onFrame(const Image::ConstPtr& depth, const Image::ConstPtr& rgb,
                            const CameraInfo::ConstPtr& info) {
+  diagnostics_.frameReceived();
   PinholeCamera camera;
-  if (Status s = ros_common::CameraFromCameraInfo(*info, &camera); !s.ok()) return dropFrame(s.message());
+  if (Status s = ros_common::CameraFromCameraInfo(*info, &camera); !s.ok()) {
+    return dropFrame(FrameProblem::kBadCameraInfo, s.message());
+  }
   auto size_of = [](const auto& m) {
     return std::to_string(m.width) + "x" + std::to_string(m.height);
   };
   if (depth->width != info->width || depth->height != info->height) {
-    return dropFrame("depth image is " + size_of(*depth) + " but camera_info says " +
-                     size_of(*info));
+    return dropFrame(FrameProblem::kSizeMismatch, "depth image is " + size_of(*depth) +
+                                                      " but camera_info says " + size_of(*info));
   }
   if (rgb->width != info->width || rgb->height != info->height) {
-    return dropFrame("colour image is " + size_of(*rgb) + " but camera_info says " +
-                     size_of(*info));
+    return dropFrame(FrameProblem::kSizeMismatch, "colour image is " + size_of(*rgb) +
+                                                      " but camera_info says " + size_of(*info));
   }
-  if (Status s = DepthFromImageMsg(*depth, &depth_m_); !s.ok()) return dropFrame(s.message());
-  if (Status s = ColorFromImageMsg(*rgb, &rgb_); !s.ok()) return dropFrame(s.message());
+  if (Status s = DepthFromImageMsg(*depth, &depth_m_); !s.ok()) {
+    return dropFrame(FrameProblem::kBadEncoding, s.message());
+  }
+  if (Status s = ColorFromImageMsg(*rgb, &rgb_); !s.ok()) {
+    return dropFrame(FrameProblem::kBadEncoding, s.message());
+  }
 
   Isometry3d T_map_optical;
   try {
@@ -95,8 +105,9 @@ void FusionServer::onFrame(const Image::ConstPtr& depth, const Image::ConstPtr& 
                                    ros::Duration(params_.tf_timeout_s));
     T_map_optical = ros_common::IsometryFromTransformMsg(t.transform);
   } catch (const tf2::TransformException& e) {
-    return dropFrame("no transform " + params_.map_frame + " <- '" + depth->header.frame_id +
-                     "' at " + std::to_string(depth->header.stamp.toSec()) + " s: " + e.what());
+    return dropFrame(FrameProblem::kNoTransform,
+                     "no transform " + params_.map_frame + " <- '" + depth->header.frame_id +
+                         "' at " + std::to_string(depth->header.stamp.toSec()) + " s: " + e.what());
   }
 
   const Stopwatch watch;
@@ -106,18 +117,22 @@ void FusionServer::onFrame(const Image::ConstPtr& depth, const Image::ConstPtr& 
   if (Status s = integrator_.integrate(depth_view, &color_view, camera, T_map_optical,
                                        volume_.get(), &result);
       !s.ok()) {
-    return dropFrame(s.message());
+    return dropFrame(FrameProblem::kIntegrationFailed, s.message());
   }
   status_.pixels_skipped_last = result.pixels_invalid;
   if (result.pixels_used == 0) {
-    return dropFrame("no valid depth pixel (" + std::to_string(result.pixels_invalid) +
-                     " invalid, " + std::to_string(result.pixels_out_of_range) +
-                     " outside [min_depth_m, max_depth_m])");
+    return dropFrame(FrameProblem::kNoValidDepth,
+                     "no valid depth pixel (" + std::to_string(result.pixels_invalid) +
+                         " invalid, " + std::to_string(result.pixels_out_of_range) +
+                         " outside [min_depth_m, max_depth_m])");
   }
   status_.integrate_ms_last = watch.elapsedMs();
   ++status_.frames_integrated;
   status_.changed_blocks_last = static_cast<std::uint32_t>(result.changed_blocks.size());
   status_.num_blocks = static_cast<std::uint32_t>(volume_->numBlocks());
+  diagnostics_.frameIntegrated((ros::Time::now() - depth->header.stamp).toSec() * 1e3,
+                               status_.integrate_ms_last);
+  diagnostics_.setBlocks(volume_->numBlocks(), volume_->config().max_blocks);
   last_stamp_ = depth->header.stamp;
   if (result.blocks_refused > 0) {
     ROS_WARN_THROTTLE(

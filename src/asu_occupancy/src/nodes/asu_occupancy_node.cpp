@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   auto map = std::make_unique<asu::occupancy::OccupancyMap>(params.map);
-  asu::occupancy::OccupancyServer server(nh, params, std::move(map));
+  asu::occupancy::OccupancyServer server(nh, nh_private, params, std::move(map));
   ros::spin();
   return 0;
 }

@@ -11,15 +11,16 @@
 
 namespace asu::occupancy {
 
-OccupancyServer::OccupancyServer(ros::NodeHandle nh, OccupancyNodeParams params,
-                                 std::unique_ptr<OccupancyMap> map)
+OccupancyServer::OccupancyServer(ros::NodeHandle nh, ros::NodeHandle nh_private,
+                                 OccupancyNodeParams params, std::unique_ptr<OccupancyMap> map)
     : nh_(nh),
       params_(std::move(params)),
       map_(std::move(map)),
       tf_listener_(tf_buffer_),
       depth_sub_(nh_, "camera/depth/image_raw", params_.queue_size),
       info_sub_(nh_, "camera/rgb/camera_info", params_.queue_size),
-      sync_(depth_sub_, info_sub_, params_.queue_size) {
+      sync_(depth_sub_, info_sub_, params_.queue_size),
+      diagnostics_(nh_, nh_private) {
   sync_.registerCallback(&OccupancyServer::onFrame, this);
   grid_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("obstacle_map", 1, true);
   distance_pub_ = nh_.advertise<sensor_msgs::Image>("obstacle_distance", 1, true);
@@ -32,14 +33,16 @@ OccupancyServer::OccupancyServer(ros::NodeHandle nh, OccupancyNodeParams params,
 void OccupancyServer::onFrame(const sensor_msgs::ImageConstPtr& depth,
                               const sensor_msgs::CameraInfoConstPtr& info) {
   const ros::Time stamp = depth->header.stamp;
+  diagnostics_.frameReceived();
   if (Status s = ros_conv::FromDepthImage(*depth, *info, &frame_); !s.ok()) {
-    drop(s.message(), stamp);
+    drop(FrameProblem::kBadImage, s.message(), stamp);
     return;
   }
   if (params_.max_frame_age_s > 0.0) {
     const double age_s = (ros::Time::now() - stamp).toSec();
     if (age_s > params_.max_frame_age_s) {
-      drop("stale frame: " + std::to_string(age_s) + " s old (~max_frame_age_s " +
+      drop(FrameProblem::kStale,
+           "stale frame: " + std::to_string(age_s) + " s old (~max_frame_age_s " +
                std::to_string(params_.max_frame_age_s) + ")",
            stamp);
       return;
@@ -47,17 +50,19 @@ void OccupancyServer::onFrame(const sensor_msgs::ImageConstPtr& depth,
   }
   Isometry3d T_map_camera;
   std::string error;
-  if (!lookupPose(depth->header, &T_map_camera, &error)) {
-    drop(error, stamp);
+  FrameProblem problem = FrameProblem::kNoTransform;
+  if (!lookupPose(depth->header, &T_map_camera, &problem, &error)) {
+    drop(problem, error, stamp);
     return;
   }
   InsertStats stats;
   if (Status s = map_->insertFrame(frame_, T_map_camera, &stats); !s.ok()) {
-    drop(s.message(), stamp);
+    drop(FrameProblem::kInsertFailed, s.message(), stamp);
     return;
   }
   ++frames_inserted_;
   insert_ms_last_ = stats.insert_ms;
+  diagnostics_.frameInserted((ros::Time::now() - stamp).toSec() * 1e3, stats.insert_ms);
   if (stats.voxels_refused > 0) {
     ROS_WARN_THROTTLE(5.0,
                       "occupancy: ~max_nodes (%zu) reached: %zu new voxels refused in the last "
@@ -73,8 +78,9 @@ void OccupancyServer::onFrame(const sensor_msgs::ImageConstPtr& depth,
 }
 
 bool OccupancyServer::lookupPose(const std_msgs::Header& header, Isometry3d* T_map_camera,
-                                 std::string* error) {
+                                 FrameProblem* problem, std::string* error) {
   if (header.frame_id.empty()) {
+    *problem = FrameProblem::kNoFrameId;
     *error = "depth image has no frame_id";
     return false;
   }
@@ -84,13 +90,16 @@ bool OccupancyServer::lookupPose(const std_msgs::Header& header, Isometry3d* T_m
     *T_map_camera = ros_common::IsometryFromTransformMsg(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {
+    *problem = FrameProblem::kNoTransform;
     *error = "no transform " + params_.map_frame + " <- " + header.frame_id +
              " at the frame's stamp: " + e.what();
     return false;
   }
 }
 
-void OccupancyServer::drop(const std::string& reason, const ros::Time& stamp) {
+void OccupancyServer::drop(FrameProblem problem, const std::string& reason,
+                           const ros::Time& stamp) {
+  diagnostics_.frameDropped(problem, reason);
   ++frames_dropped_;
   last_error_ = reason;
   ROS_ERROR_THROTTLE(2.0, "occupancy: frame dropped (%lu so far): %s",

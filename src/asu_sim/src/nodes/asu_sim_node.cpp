@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const std::string& line : report) ROS_INFO("asu_sim: %s", line.c_str());
-  asu::sim::SimServer server(nh, params, std::make_unique<asu::sim::Simulator>(std::move(scene), params.sim));
+  asu::sim::SimServer server(nh, nh_private, params,
+                             std::make_unique<asu::sim::Simulator>(std::move(scene), params.sim));
   server.spin();
   return 0;
 }

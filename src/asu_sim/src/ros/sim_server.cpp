@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "asu_core/timing.h"
 #include "asu_ros_common/conversions.h"
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/ros/sim_msg_conversions.h"
@@ -15,8 +16,12 @@
 
 namespace asu::sim {
 
-SimServer::SimServer(ros::NodeHandle nh, SimNodeParams params, std::unique_ptr<Simulator> sim)
-    : nh_(nh), params_(std::move(params)), sim_(std::move(sim)) {
+SimServer::SimServer(ros::NodeHandle nh, ros::NodeHandle nh_private, SimNodeParams params,
+                     std::unique_ptr<Simulator> sim)
+    : nh_(nh),
+      params_(std::move(params)),
+      sim_(std::move(sim)),
+      diagnostics_(nh_, nh_private, params_.real_time_factor) {
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   rgb_pub_ = nh_.advertise<sensor_msgs::Image>("camera/rgb/image_raw", 2);
   depth_pub_ = nh_.advertise<sensor_msgs::Image>("camera/depth/image_raw", 2);
@@ -52,6 +57,7 @@ void SimServer::spin() {
 }
 
 void SimServer::stepOnce() {
+  const Stopwatch watch;
   const CameraFrame* frame = sim_->step(params_.clock_step_s);
   publishClock();
   const ros::Time stamp(sim_->timeS());
@@ -65,6 +71,7 @@ void SimServer::stepOnce() {
   if (odom_due || frame) publishTf(stamp);
   if (frame) publishCamera(*frame);
   publishCollisions();
+  diagnostics_.stepDone(watch.elapsedMs(), sim_->timeS(), frame != nullptr);
 }
 
 void SimServer::publishClock() {
@@ -162,6 +169,7 @@ void SimServer::publishCollisions() {
     msg.object_name = c.object_name;
     msg.total_collisions = sim_->robot().totalCollisions();
     collision_pub_.publish(msg);
+    diagnostics_.collision(c.object_name, sim_->robot().totalCollisions());
     ROS_WARN_THROTTLE(1.0, "collision with %s (%s) at (%.2f, %.2f); %u so far", c.object_name.c_str(),
                       ClassName(c.class_id), c.position_map_m.x(), c.position_map_m.y(),
                       sim_->robot().totalCollisions());
@@ -170,22 +178,27 @@ void SimServer::publishCollisions() {
 
 void SimServer::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
   const double v = msg->linear.x, w = msg->angular.z;
+  diagnostics_.cmdVelReceived();
   if (!sim_->robot().setCommand(v, w)) {
     ++rejected_commands_;
+    diagnostics_.cmdVelRejected();
     ROS_WARN_THROTTLE(2.0, "cmd_vel ignored: non-finite command (v=%f, w=%f); %lu rejected so far", v, w,
                       static_cast<unsigned long>(rejected_commands_));
     return;
   }
   const RobotConfig& r = sim_->config().robot;
   if (std::abs(v) > r.max_linear_speed_mps || std::abs(w) > r.max_angular_speed_radps) {
+    diagnostics_.cmdVelClamped();
     ROS_WARN_THROTTLE(5.0, "cmd_vel (%.3f m/s, %.3f rad/s) clamped to the limits (%.3f m/s, %.3f rad/s)", v,
                       w, r.max_linear_speed_mps, r.max_angular_speed_radps);
   }
 }
 
 void SimServer::onPanCmd(const std_msgs::Float64::ConstPtr& msg) {
+  diagnostics_.panCmdReceived();
   if (!sim_->robot().setPanTarget(msg->data)) {
     ++rejected_commands_;
+    diagnostics_.panCmdRejected();
     ROS_WARN_THROTTLE(2.0, "camera/pan_cmd ignored: non-finite angle %f", msg->data);
   }
 }

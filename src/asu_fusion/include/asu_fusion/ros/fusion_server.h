@@ -5,7 +5,8 @@
 // A frame that cannot be used (an unsupported encoding, a size that disagrees with camera_info,
 // no transform map <- camera at the image stamp within ~tf_timeout_s, no valid depth pixel) is
 // dropped, counted in fusion_status.frames_dropped and logged throttled; the volume is never
-// touched by a dropped frame.
+// touched by a dropped frame. Health (rates, latencies, drops per reason) goes to /diagnostics
+// (fusion_diagnostics.h).
 #pragma once
 
 #include <asu_msgs/FilePath.h>
@@ -25,6 +26,7 @@
 #include <string>
 
 #include "asu_fusion/mesh_extractor.h"
+#include "asu_fusion/ros/fusion_diagnostics.h"
 #include "asu_fusion/ros/fusion_params.h"
 #include "asu_fusion/tsdf_integrator.h"
 #include "asu_fusion/tsdf_volume.h"
@@ -33,9 +35,11 @@ namespace asu::fusion {
 
 class FusionServer {
  public:
-  // nh: the namespace of the topics and services (relative names); the volume must be empty or
-  // hold what the node should start from.
-  FusionServer(ros::NodeHandle nh, FusionNodeParams params, std::unique_ptr<TsdfVolume> volume);
+  // nh: the namespace of the topics and services (relative names); nh_private: the node's
+  // private namespace (~diagnostic_period); the volume must be empty or hold what the node should
+  // start from.
+  FusionServer(ros::NodeHandle nh, ros::NodeHandle nh_private, FusionNodeParams params,
+               std::unique_ptr<TsdfVolume> volume);
 
  private:
   using Image = sensor_msgs::Image;
@@ -46,7 +50,7 @@ class FusionServer {
 
   void onFrame(const Image::ConstPtr& depth, const Image::ConstPtr& rgb,
                const CameraInfo::ConstPtr& info);
-  void dropFrame(const std::string& reason);
+  void dropFrame(FrameProblem problem, const std::string& reason);
   void onMeshTimer(const ros::TimerEvent&);
   void onStatusTimer(const ros::TimerEvent&) { publishStatus(); }
   void onTsdfSubscriberConnect(const ros::SingleSubscriberPublisher& pub);
@@ -79,6 +83,7 @@ class FusionServer {
   bool mesh_published_dirty_ = false;  // the mesh changed since it was last published
   ros::Time last_stamp_;
 
+  FusionDiagnostics diagnostics_;
   asu_msgs::FusionStatus status_;
   std::vector<float> depth_m_;  // scratch, reused across frames
   std::vector<std::uint8_t> rgb_;

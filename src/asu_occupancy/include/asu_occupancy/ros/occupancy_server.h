@@ -3,7 +3,8 @@
 // obstacle map, its distance field and the frontiers published at map_publish_rate_hz, the
 // octomap at octomap_publish_rate_hz, the status after every frame (inserted or dropped), and
 // the save_octomap service. Bad frames are dropped, counted and logged (throttled); the map
-// keeps what it has.
+// keeps what it has. Health (rates, latencies, drops per reason) goes to /diagnostics
+// (occupancy_diagnostics.h).
 #pragma once
 
 #include <asu_msgs/FilePath.h>
@@ -20,13 +21,16 @@
 #include <string>
 
 #include "asu_occupancy/occupancy_map.h"
+#include "asu_occupancy/ros/occupancy_diagnostics.h"
 #include "asu_occupancy/ros/occupancy_params.h"
 
 namespace asu::occupancy {
 
 class OccupancyServer {
  public:
-  OccupancyServer(ros::NodeHandle nh, OccupancyNodeParams params,
+  // nh: the namespace of the topics (relative names); nh_private: the node's private namespace
+  // (~diagnostic_period).
+  OccupancyServer(ros::NodeHandle nh, ros::NodeHandle nh_private, OccupancyNodeParams params,
                   std::unique_ptr<OccupancyMap> map);
 
  private:
@@ -34,8 +38,9 @@ class OccupancyServer {
                const sensor_msgs::CameraInfoConstPtr& info);
   bool onSaveOctomap(asu_msgs::FilePath::Request& req, asu_msgs::FilePath::Response& res);
   // Counts the frame as dropped, remembers why, logs throttled, publishes the status.
-  void drop(const std::string& reason, const ros::Time& stamp);
-  bool lookupPose(const std_msgs::Header& header, Isometry3d* T_map_camera, std::string* error);
+  void drop(FrameProblem problem, const std::string& reason, const ros::Time& stamp);
+  bool lookupPose(const std_msgs::Header& header, Isometry3d* T_map_camera, FrameProblem* problem,
+                  std::string* error);
   void publishStatus(const ros::Time& stamp);
   void publishMaps(const ros::Time& stamp);
   void publishOctomap(const ros::Time& stamp);
@@ -52,6 +57,7 @@ class OccupancyServer {
   message_filters::TimeSynchronizer<sensor_msgs::Image, sensor_msgs::CameraInfo> sync_;
   ros::Publisher grid_pub_, distance_pub_, frontier_pub_, octomap_pub_, status_pub_;
   ros::ServiceServer save_srv_;
+  OccupancyDiagnostics diagnostics_;
   DepthFrame frame_;  // reused between frames
   std::uint64_t frames_inserted_ = 0, frames_dropped_ = 0;
   double insert_ms_last_ = 0.0;

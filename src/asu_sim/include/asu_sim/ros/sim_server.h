@@ -1,6 +1,7 @@
 // The simulator's ROS face: owns the publishers, subscribers and services, drives the core
 // Simulator in simulated time, and publishes /clock. It never reads ros::Time::now(): every stamp
-// is the simulator's own time, so the node works with or without /use_sim_time.
+// is the simulator's own time, so the node works with or without /use_sim_time. Health (command
+// rates, step time, rejected commands) goes to /diagnostics (sim_diagnostics.h).
 #pragma once
 
 #include <asu_msgs/LoadScene.h>
@@ -14,6 +15,7 @@
 
 #include <memory>
 
+#include "asu_sim/ros/sim_diagnostics.h"
 #include "asu_sim/ros/sim_params.h"
 #include "asu_sim/simulator.h"
 
@@ -21,7 +23,10 @@ namespace asu::sim {
 
 class SimServer {
  public:
-  SimServer(ros::NodeHandle nh, SimNodeParams params, std::unique_ptr<Simulator> sim);
+  // nh: the namespace of the topics and services; nh_private: the node's private namespace
+  // (~diagnostic_period).
+  SimServer(ros::NodeHandle nh, ros::NodeHandle nh_private, SimNodeParams params,
+            std::unique_ptr<Simulator> sim);
 
   // Runs until ROS shuts down: steps, publishes, paces to real_time_factor, serves callbacks.
   void spin();
@@ -53,6 +58,7 @@ class SimServer {
   ros::ServiceServer reset_srv_, load_srv_, save_gt_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
+  SimDiagnostics diagnostics_;
   double next_odom_time_s_ = 0.0;
   std::uint64_t rejected_commands_ = 0;
 };

@@ -1,0 +1,33 @@
+// asu_synthetic_run --out FILE [--duration S]: writes the deterministic synthetic run of
+// synthetic_run.h as an LCM log (the test fixture is made with the defaults: 40 s).
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "asu_telemetry/synthetic_run.h"
+
+int main(int argc, char** argv) {
+  asu::telemetry::SyntheticRunConfig config;
+  std::string out;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (a == "--duration" && i + 1 < argc) {
+      config.duration_s = std::atof(argv[++i]);
+    } else {
+      std::fprintf(stderr, "usage: asu_synthetic_run --out FILE.lcmlog [--duration S]\n");
+      return 2;
+    }
+  }
+  if (out.empty()) {
+    std::fprintf(stderr, "usage: asu_synthetic_run --out FILE.lcmlog [--duration S]\n");
+    return 2;
+  }
+  if (asu::Status s = asu::telemetry::WriteSyntheticRun(config, out); !s.ok()) {
+    std::fprintf(stderr, "asu_synthetic_run: %s\n", s.message().c_str());
+    return 1;
+  }
+  std::printf("asu_synthetic_run: wrote %s (%.0f s)\n", out.c_str(), config.duration_s);
+  return 0;
+}
