@@ -65,7 +65,7 @@ endif()
 # find_package(catkin) here, after everything above: catkin_LIBRARIES holds the components of the
 # latest call only, so the core, eval, tools and core tests above stay free of roscpp.
 find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs sensor_msgs geometry_msgs
-             visualization_msgs asu_msgs asu_ros_common)
+             visualization_msgs diagnostic_msgs diagnostic_updater asu_msgs asu_ros_common)
 include_directories(${catkin_INCLUDE_DIRS})
 file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 add_library(asu_semantic_ros ${ROS_SOURCES})

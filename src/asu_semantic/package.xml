@@ -19,6 +19,8 @@
   <depend>sensor_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>asu_msgs</depend>
   <depend>asu_ros_common</depend>
   <test_depend>rostest</test_depend>

@@ -9,9 +9,9 @@ namespace asu::semantic {
 const char kObservedObjectsDefinition[] =
     "instances of the observed target voxels (TargetsForBlock on the final volume: surface voxels "
     "with ground truth at or next to them, with their instance ids) of object classes with at "
-    "least the tracker's min_voxels observed voxels, the box spanning those voxels; predicted = "
-    "ObjectTracker on every labelled voxel of the final map; matched one-to-one by box IoU >= "
-    "0.25 within a class";
+    "least 40 observed voxels, the box spanning those voxels; predicted = ObjectTracker "
+    "(TunedObjectTrackerConfig: >= 120 voxels, mean confidence >= 0.7) on every labelled voxel "
+    "of the final map; matched one-to-one by box IoU >= 0.25 within a class";
 
 std::string WindowDefinition(const WindowConfig& c) {
   const std::string l = std::to_string(c.length_blocks), w = std::to_string(c.width_blocks);

@@ -17,7 +17,8 @@ SemanticServer::SemanticServer(ros::NodeHandle nh, SemanticNodeParams params,
       params_(std::move(params)),
       model_(std::move(model)),
       map_(model_, params_.map),
-      tracker_(params_.objects) {
+      tracker_(params_.objects),
+      diagnostics_(nh_, ros::NodeHandle("~")) {
   // A new semantic/blocks subscriber first gets the whole map (full_map), then the updates; the
   // cloud, objects and markers are latched so that a late viewer gets the current state at once.
   blocks_pub_ = nh_.advertise<asu_msgs::SemanticBlocks>(
@@ -216,6 +217,7 @@ void SemanticServer::publishStatus() {
   status_.voxels_per_class.assign(per_class.begin(), per_class.end());
   status_.total_entropy_nats = map_.totalEntropyNats();
   status_pub_.publish(status_);
+  diagnostics_.setStatus(status_);
 }
 
 void SemanticServer::onBlocksSubscriberConnect(const ros::SingleSubscriberPublisher& pub) {

@@ -22,6 +22,7 @@
 
 #include "asu_fusion/tsdf_volume.h"
 #include "asu_semantic/object_tracker.h"
+#include "asu_semantic/ros/semantic_diagnostics.h"
 #include "asu_semantic/ros/semantic_params.h"
 #include "asu_semantic/ros/tsdf_inbox.h"
 #include "asu_semantic/semantic_map.h"
@@ -77,6 +78,7 @@ class SemanticServer {
   std::uint64_t nan_blocks_skipped_ = 0;
   std::uint64_t reported_rejections_ = 0;  // rejected messages + blocks at the last status
   asu_msgs::SemanticStatus status_;
+  SemanticDiagnostics diagnostics_;
 };
 
 }  // namespace asu::semantic
