@@ -8,7 +8,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "asu_fusion/tsdf_integrator.h"
 #include "asu_semantic/eval/label_targets.h"
 #include "asu_semantic/semantic_input.h"
 #include "asu_sim/ground_truth.h"
@@ -46,19 +45,9 @@ TEST(BenchScene, HouseEqualsTheDatasetToolsScene) {
   EXPECT_EQ(bs.render.noise.seed, seed);
 
   // The same frames fused give the same volume and the same targets.
-  sim::Renderer renderer(bs.scene, bs.render);
   fusion::TsdfVolume volume{fusion::TsdfConfig()};
-  fusion::TsdfIntegrator integrator;
-  sim::RenderedFrame frame;
-  for (const bench::SurveyPose& pose : bs.poses) {
-    renderer.render(pose.T_map_optical, &frame);
-    const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
-    const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
-    fusion::IntegrationResult result;
-    ASSERT_TRUE(
-        integrator.integrate(depth, &color, bs.render.camera, pose.T_map_optical, &volume, &result)
-            .ok());
-  }
+  const Status fused = FuseWholeSurvey(bs, &volume);
+  ASSERT_TRUE(fused.ok()) << fused.message();
   const GroundTruthLookup lookup(sim::ComputeGroundTruth(bs.scene, volume.config().voxel_size_m));
   std::vector<std::uint8_t> target(kBlockVoxels);
   std::vector<std::uint16_t> instance(kBlockVoxels);

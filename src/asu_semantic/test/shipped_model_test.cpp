@@ -5,7 +5,6 @@
 
 #include <cstdio>
 
-#include "asu_fusion/tsdf_integrator.h"
 #include "asu_semantic/eval/bench_map_eval.h"
 #include "asu_semantic/eval/bench_scene.h"
 #include "asu_semantic/semantic_map.h"
@@ -29,20 +28,9 @@ TEST(ShippedModel, LabelsATestHouseAboveTheFloor) {
   BenchScene scene;
   const Status made = MakeHouseBenchScene(config, 3000, &scene);  // the first test seed
   ASSERT_TRUE(made.ok()) << made.message();
-  sim::Renderer renderer(scene.scene, scene.render);
   fusion::TsdfVolume volume{fusion::TsdfConfig()};
-  fusion::TsdfIntegrator integrator;
-  sim::RenderedFrame frame;
-  for (const bench::SurveyPose& pose : scene.poses) {
-    renderer.render(pose.T_map_optical, &frame);
-    const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
-    const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
-    fusion::IntegrationResult result;
-    ASSERT_TRUE(integrator
-                    .integrate(depth, &color, scene.render.camera, pose.T_map_optical, &volume,
-                               &result)
-                    .ok());
-  }
+  const Status fused = FuseWholeSurvey(scene, &volume);
+  ASSERT_TRUE(fused.ok()) << fused.message();
   SemanticMap map(std::shared_ptr<SemanticModel>(std::move(loaded)), SemanticMapConfig());
   map.markAll(volume);
   ASSERT_TRUE(map.update(volume, nullptr).ok());

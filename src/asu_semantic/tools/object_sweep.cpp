@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "asu_fusion/tsdf_integrator.h"
 #include "asu_semantic/eval/bench_map_eval.h"
 #include "asu_semantic/eval/bench_options.h"
 #include "asu_semantic/eval/bench_scene.h"
@@ -94,21 +93,10 @@ int main(int argc, char** argv) {
       std::cerr << s.message() << "\n";
       return 1;
     }
-    sim::Renderer renderer(bs.scene, bs.render);
     fusion::TsdfVolume volume{fusion::TsdfConfig()};
-    fusion::TsdfIntegrator integrator;
-    sim::RenderedFrame frame;
-    for (const bench::SurveyPose& pose : bs.poses) {
-      renderer.render(pose.T_map_optical, &frame);
-      const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
-      const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
-      fusion::IntegrationResult result;
-      if (Status s = integrator.integrate(depth, &color, bs.render.camera, pose.T_map_optical,
-                                          &volume, &result);
-          !s.ok()) {
-        std::cerr << "seed " << seed << ": " << s.message() << "\n";
-        return 1;
-      }
+    if (Status s = FuseWholeSurvey(bs, &volume); !s.ok()) {
+      std::cerr << "seed " << seed << ": " << s.message() << "\n";
+      return 1;
     }
     SemanticMap map(model, SemanticMapConfig());
     map.markAll(volume);

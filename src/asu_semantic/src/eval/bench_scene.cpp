@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "asu_fusion/tsdf_integrator.h"
 #include "asu_sim/house_generator.h"
 #include "asu_sim/navigability.h"
 #include "asu_sim/scene_source.h"
@@ -74,6 +75,25 @@ Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& c
   request.path = path;
   if (Status s = sim::LoadSceneFromRequest(request, &out->scene, &out->report); !s.ok()) return s;
   return Survey(config, seed, path, out);
+}
+
+Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume) {
+  sim::Renderer renderer(scene.scene, scene.render);
+  fusion::TsdfIntegrator integrator;
+  sim::RenderedFrame frame;
+  for (std::size_t i = 0; i < scene.poses.size(); ++i) {
+    const Isometry3d& T_map_optical = scene.poses[i].T_map_optical;
+    renderer.render(T_map_optical, &frame);
+    const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
+    const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
+    fusion::IntegrationResult result;
+    if (Status s = integrator.integrate(depth, &color, scene.render.camera, T_map_optical, volume,
+                                        &result);
+        !s.ok()) {
+      return Status::Error("frame " + std::to_string(i) + ": " + s.message());
+    }
+  }
+  return Status::Ok();
 }
 
 }  // namespace asu::semantic

@@ -11,6 +11,7 @@
 
 #include "asu_bench/survey_trajectory.h"
 #include "asu_core/status.h"
+#include "asu_fusion/tsdf_volume.h"
 #include "asu_semantic/eval/dataset_export.h"
 #include "asu_sim/renderer.h"
 #include "asu_sim/robot_physics.h"
@@ -38,5 +39,10 @@ Status MakeHouseBenchScene(const DatasetExportConfig& config, std::uint32_t seed
 // surveyed as a house is, with `seed` for the survey and the depth noise. Errors name the path.
 Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& config,
                            std::uint32_t seed, BenchScene* out);
+
+// Renders every pose of the scene's survey with its renderer settings and integrates depth and
+// colour into *volume (the whole scan at once, for tools and tests that need only the result).
+// Errors name the frame.
+Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume);
 
 }  // namespace asu::semantic
