@@ -59,7 +59,11 @@ TEST(BridgeFile, MirrorsEveryChannelAndSurvivesMalformedInput) {
     RecordProperty(kv.key, kv.value);
   }
   ASSERT_TRUE(counted) << "bridge status: " << watcher.get(kBridgeStatus).message;
-  EXPECT_EQ(watcher.get(kBridgeStatus).level, diagnostic_msgs::DiagnosticStatus::OK)
+  // The status covering the malformed burst warns; the next one (no new rejections in its
+  // period, diagnostics every 1 s) is OK again.
+  EXPECT_TRUE(WaitUntil(
+      [&] { return watcher.get(kBridgeStatus).level == diagnostic_msgs::DiagnosticStatus::OK; },
+      5.0))
       << "no new rejections in the last period: " << watcher.get(kBridgeStatus).message;
 
   ros::WallDuration(0.5).sleep();  // the last messages leave their rate-limit slots
