@@ -27,7 +27,7 @@ while (($#)); do
     --seed) SEED="$2"; shift 2 ;;
     --smoke) SMOKE=1; shift ;;
     --install) INSTALL=1; shift ;;
-    -h|--help) sed -n 2,11p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,10p "$0"; exit 0 ;;
     *) echo "train_semantic.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
