@@ -5,18 +5,19 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS asu_core roscpp sensor_msgs geometry_msgs)
+find_package(catkin REQUIRED COMPONENTS asu_core roscpp sensor_msgs geometry_msgs diagnostic_msgs
+             diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asu_ros_common
-  CATKIN_DEPENDS asu_core roscpp sensor_msgs geometry_msgs
+  CATKIN_DEPENDS asu_core roscpp sensor_msgs geometry_msgs diagnostic_msgs diagnostic_updater
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
-add_library(asu_ros_common src/conversions.cpp)
+add_library(asu_ros_common src/ros/conversions.cpp src/ros/frame_diagnostics.cpp)
 target_link_libraries(asu_ros_common ${catkin_LIBRARIES})
 add_dependencies(asu_ros_common ${catkin_EXPORTED_TARGETS})
 

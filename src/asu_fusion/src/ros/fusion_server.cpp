@@ -8,7 +8,7 @@
 #include "asu_fusion/mesh_io.h"
 #include "asu_fusion/ros/fusion_msg_conversions.h"
 #include "asu_fusion/volume_io.h"
-#include "asu_ros_common/conversions.h"
+#include "asu_ros_common/ros/conversions.h"
 
 namespace asu::fusion {
 

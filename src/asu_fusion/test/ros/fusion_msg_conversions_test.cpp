@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "asu_ros_common/conversions.h"
+#include "asu_ros_common/ros/conversions.h"
 #include <pcl_conversions/pcl_conversions.h>
 
 #include <cmath>

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "asu_occupancy/octomap_io.h"
-#include "asu_ros_common/conversions.h"
+#include "asu_ros_common/ros/conversions.h"
 
 namespace asu::occupancy::ros_conv {
 namespace {

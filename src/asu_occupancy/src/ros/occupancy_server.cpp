@@ -6,7 +6,7 @@
 #include <sensor_msgs/PointCloud2.h>
 
 #include "asu_occupancy/octomap_io.h"
-#include "asu_ros_common/conversions.h"
+#include "asu_ros_common/ros/conversions.h"
 #include "asu_occupancy/ros/occupancy_msg_conversions.h"
 
 namespace asu::occupancy {

@@ -9,7 +9,7 @@
 
 #include "asu_occupancy/map_comparison.h"
 #include "asu_occupancy/occupancy_map.h"
-#include "asu_ros_common/conversions.h"
+#include "asu_ros_common/ros/conversions.h"
 
 namespace asu::occupancy {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "asu_ros_common/param_reader.h"
+#include "asu_ros_common/ros/param_reader.h"
 
 namespace asu::semantic {
 

@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "asu_ros_common/conversions.h"
+#include "asu_ros_common/ros/conversions.h"
 
 namespace asu::sim::ros_conv {
 namespace {

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "asu_core/timing.h"
-#include "asu_ros_common/conversions.h"
+#include "asu_ros_common/ros/conversions.h"
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/ros/sim_msg_conversions.h"
 #include "asu_sim/scene_source.h"

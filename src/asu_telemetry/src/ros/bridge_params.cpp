@@ -2,7 +2,7 @@
 
 #include <xmlrpcpp/XmlRpcValue.h>
 
-#include "asu_ros_common/param_reader.h"
+#include "asu_ros_common/ros/param_reader.h"
 
 namespace asu::telemetry {
 

@@ -1,15 +1,15 @@
-// The fusion node's health on /diagnostics: one diagnostic_updater status "<node>: integration"
-// every ~diagnostic_period (ROS time, 1 s by default), with the ASU key convention read by the
-// telemetry bridge (src/asu_telemetry/README.md): rate_hz/<input>, latency_ms/<what>,
-// dropped/<reason> and rejected/<reason> (cumulative counts).
+// The fusion node's health on /diagnostics: asu_ros_common's FrameDiagnostics (status
+// "<node>: integration", keys rate_hz/frames, rate_hz/integrated, latency_ms/frame_age,
+// latency_ms/integrate, the problem counts below, frames_integrated) plus blocks and max_blocks,
+// and a warning when the volume is full.
 #pragma once
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
-#include <array>
-#include <cstdint>
+#include <cstddef>
 #include <string>
+
+#include "asu_ros_common/ros/frame_diagnostics.h"
 
 namespace asu::fusion {
 
@@ -23,34 +23,28 @@ enum class FrameProblem {
   kIntegrationFailed,  // rejected/integration_failed
   kNoTransform,        // dropped/no_transform
 };
-constexpr int kNumFrameProblems = 6;
 
 class FusionDiagnostics {
  public:
   FusionDiagnostics(ros::NodeHandle nh, ros::NodeHandle nh_private);
 
-  void frameReceived() { ++frames_received_; }
+  void frameReceived() { frames_.frameReceived(); }
   // age_ms: ROS now minus the image stamp when integration finished (simulated time under
   // /use_sim_time); integrate_ms: wall time of the integration.
-  void frameIntegrated(double age_ms, double integrate_ms);
-  void frameDropped(FrameProblem problem, const std::string& message);
-  void setBlocks(std::size_t num_blocks, std::size_t max_blocks);
+  void frameIntegrated(double age_ms, double integrate_ms) {
+    frames_.frameProcessed(age_ms, integrate_ms);
+  }
+  void frameDropped(FrameProblem problem, const std::string& message) {
+    frames_.frameDropped(static_cast<int>(problem), message);
+  }
+  void setBlocks(std::size_t num_blocks, std::size_t max_blocks) {
+    num_blocks_ = num_blocks;
+    max_blocks_ = max_blocks;
+  }
 
  private:
-  void produce(diagnostic_updater::DiagnosticStatusWrapper& stat);
-
-  diagnostic_updater::Updater updater_;
-  ros::Timer timer_;
-  std::uint64_t frames_received_ = 0, frames_integrated_ = 0;
-  std::array<std::uint64_t, kNumFrameProblems> problems_{};
-  std::string last_problem_;
   std::size_t num_blocks_ = 0, max_blocks_ = 0;
-  // Over the current diagnostics period.
-  double age_ms_sum_ = 0.0, integrate_ms_sum_ = 0.0;
-  std::uint64_t period_integrated_ = 0;
-  // At the previous status.
-  ros::Time last_time_;
-  std::uint64_t last_received_ = 0, last_integrated_ = 0, last_problems_ = 0;
+  ros_common::FrameDiagnostics frames_;  // last: its callback reads the members above
 };
 
 }  // namespace asu::fusion

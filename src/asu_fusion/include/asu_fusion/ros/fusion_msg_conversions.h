@@ -26,7 +26,7 @@ namespace asu::fusion {
 Status DepthFromImageMsg(const sensor_msgs::Image& msg, std::vector<float>* depth_m);
 // Colour: rgb8 or bgr8, returned as R G B per pixel; any other encoding is an error.
 Status ColorFromImageMsg(const sensor_msgs::Image& msg, std::vector<std::uint8_t>* rgb);
-// camera_info and transforms: asu_ros_common/conversions.h.
+// camera_info and transforms: asu_ros_common/ros/conversions.h.
 
 void ToTsdfBlockMsg(const TsdfBlock& block, asu_msgs::TsdfBlock* msg);
 // The message's arrays must hold block_size^3 voxels; otherwise an error and *block is unchanged.

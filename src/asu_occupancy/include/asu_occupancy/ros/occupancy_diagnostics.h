@@ -1,15 +1,13 @@
-// The occupancy node's health on /diagnostics: one diagnostic_updater status "<node>: insertion"
-// every ~diagnostic_period (ROS time, 1 s by default), with the ASU key convention read by the
-// telemetry bridge (src/asu_telemetry/README.md): rate_hz/<input>, latency_ms/<what>,
-// dropped/<reason> and rejected/<reason> (cumulative counts).
+// The occupancy node's health on /diagnostics: asu_ros_common's FrameDiagnostics (status
+// "<node>: insertion", keys rate_hz/frames, rate_hz/inserted, latency_ms/frame_age,
+// latency_ms/insert, the problem counts below, frames_inserted).
 #pragma once
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
-#include <array>
-#include <cstdint>
 #include <string>
+
+#include "asu_ros_common/ros/frame_diagnostics.h"
 
 namespace asu::occupancy {
 
@@ -22,32 +20,21 @@ enum class FrameProblem {
   kStale,         // dropped/stale_frame: older than ~max_frame_age_s
   kNoTransform,   // dropped/no_transform
 };
-constexpr int kNumFrameProblems = 5;
 
 class OccupancyDiagnostics {
  public:
   OccupancyDiagnostics(ros::NodeHandle nh, ros::NodeHandle nh_private);
 
-  void frameReceived() { ++frames_received_; }
+  void frameReceived() { frames_.frameReceived(); }
   // age_ms: ROS now minus the image stamp once inserted (simulated time under /use_sim_time);
   // insert_ms: wall time of the insertion.
-  void frameInserted(double age_ms, double insert_ms);
-  void frameDropped(FrameProblem problem, const std::string& message);
+  void frameInserted(double age_ms, double insert_ms) { frames_.frameProcessed(age_ms, insert_ms); }
+  void frameDropped(FrameProblem problem, const std::string& message) {
+    frames_.frameDropped(static_cast<int>(problem), message);
+  }
 
  private:
-  void produce(diagnostic_updater::DiagnosticStatusWrapper& stat);
-
-  diagnostic_updater::Updater updater_;
-  ros::Timer timer_;
-  std::uint64_t frames_received_ = 0, frames_inserted_ = 0;
-  std::array<std::uint64_t, kNumFrameProblems> problems_{};
-  std::string last_problem_;
-  // Over the current diagnostics period.
-  double age_ms_sum_ = 0.0, insert_ms_sum_ = 0.0;
-  std::uint64_t period_inserted_ = 0;
-  // At the previous status.
-  ros::Time last_time_;
-  std::uint64_t last_received_ = 0, last_inserted_ = 0, last_problems_ = 0;
+  ros_common::FrameDiagnostics frames_;
 };
 
 }  // namespace asu::occupancy

@@ -1,5 +1,5 @@
 // Free functions converting simulator core types to ROS messages (camera_info and transforms:
-// asu_ros_common/conversions.h).
+// asu_ros_common/ros/conversions.h).
 #pragma once
 
 #include <nav_msgs/Odometry.h>

@@ -1,4 +1,4 @@
-#include "asu_ros_common/conversions.h"
+#include "asu_ros_common/ros/conversions.h"
 
 namespace asu::ros_common {
 
