@@ -68,6 +68,7 @@ TEST(BridgeFile, MirrorsEveryChannelAndSurvivesMalformedInput) {
 
   ros::WallDuration(0.5).sleep();  // the last messages leave their rate-limit slots
   ASSERT_TRUE(ShutdownNode("/asu_lcm_bridge", 15.0)) << "the bridge did not stop";
+  ASSERT_TRUE(WaitUntilFileClosed(log_path, 15.0)) << "the bridge did not close " << log_path;
 
   RunLog log;
   const Status s = ReadLcmLog(log_path, &log);

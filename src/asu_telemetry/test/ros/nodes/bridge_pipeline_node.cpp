@@ -64,6 +64,7 @@ TEST(BridgePipeline, NodesReportHealthAndTheBridgeMirrorsIt) {
 
   ros::WallDuration(1.0).sleep();
   ASSERT_TRUE(ShutdownNode("/asu_lcm_bridge", 15.0));
+  ASSERT_TRUE(WaitUntilFileClosed(log_path, 15.0)) << "the bridge did not close " << log_path;
   RunLog log;
   const Status s = ReadLcmLog(log_path, &log);
   ASSERT_TRUE(s.ok()) << s.message();

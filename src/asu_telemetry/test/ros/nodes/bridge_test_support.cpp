@@ -15,7 +15,9 @@
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <system_error>
 
 namespace asu::telemetry::rostest {
 
@@ -35,6 +37,26 @@ diagnostic_msgs::KeyValue Kv(const std::string& k, const std::string& v) {
   kv.key = k;
   kv.value = v;
   return kv;
+}
+
+// True when some process has path open (reads /proc/<pid>/fd; processes we may not inspect are
+// skipped, which is fine for the test's own children).
+bool FileOpenByAnyProcess(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(path, ec);
+  for (fs::directory_iterator proc("/proc", ec), end; !ec && proc != end; proc.increment(ec)) {
+    const std::string pid = proc->path().filename().string();
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::error_code fd_ec;
+    for (fs::directory_iterator fd(proc->path() / "fd", fd_ec), fd_end; !fd_ec && fd != fd_end;
+         fd.increment(fd_ec)) {
+      std::error_code link_ec;
+      const fs::path held = fs::read_symlink(fd->path(), link_ec);
+      if (!link_ec && held == target) return true;
+    }
+  }
+  return false;
 }
 
 bool LookupNode(const std::string& name, std::string* uri) {
@@ -67,6 +89,10 @@ bool ShutdownNode(const std::string& name, double timeout_s) {
   args[1] = "test done";
   client.execute("shutdown", args, result);
   return WaitUntil([&] { return !LookupNode(name, &uri); }, timeout_s);
+}
+
+bool WaitUntilFileClosed(const std::string& path, double timeout_s) {
+  return WaitUntil([&] { return !FileOpenByAnyProcess(path); }, timeout_s);
 }
 
 InputPublisher::InputPublisher(ros::NodeHandle nh) : nh_(nh) {

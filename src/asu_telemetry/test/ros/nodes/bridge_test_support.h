@@ -26,6 +26,10 @@ bool WaitUntil(const std::function<bool()>& done, double timeout_s);
 // unregistered; true when it is gone.
 bool ShutdownNode(const std::string& name, double timeout_s);
 
+// Waits until no process on this machine holds path open (a node unregisters from the master
+// before its destructors flush and close its files); true when closed within timeout_s.
+bool WaitUntilFileClosed(const std::string& path, double timeout_s);
+
 // Publishes what the bridge subscribes. Poses follow x = 0.1 * i.
 class InputPublisher {
  public:
