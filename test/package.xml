@@ -9,4 +9,8 @@
   <test_depend>rostest</test_depend>
   <exec_depend>asu_sim</exec_depend>
   <exec_depend>asu_msgs</exec_depend>
+  <exec_depend>asu_fusion</exec_depend>
+  <exec_depend>asu_occupancy</exec_depend>
+  <exec_depend>asu_semantic</exec_depend>
+  <exec_depend>asu_planner</exec_depend>
 </package>

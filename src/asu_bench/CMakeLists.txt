@@ -5,28 +5,42 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS asu_core asu_sim asu_fusion asu_occupancy)
+find_package(catkin REQUIRED COMPONENTS asu_core asu_sim asu_fusion asu_occupancy asu_semantic
+             asu_planner)
 find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core dnn)
 find_package(nlohmann_json REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asu_bench
-  CATKIN_DEPENDS asu_core asu_sim asu_fusion asu_occupancy
+  CATKIN_DEPENDS asu_core asu_sim asu_fusion asu_occupancy asu_semantic asu_planner
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+# asu_occupancy exports its ROS adapter too: the benchmarks link the ROS-free libraries only.
+list(FILTER catkin_LIBRARIES EXCLUDE REGEX "asu_occupancy_ros")
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+get_filename_component(ASU_BENCH_REAL_DIR ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)
+add_definitions(-DASU_BENCH_DEFAULT_MODEL="${ASU_BENCH_REAL_DIR}/../asu_semantic/model/semnet_v1.onnx")
 
-# ROS-free core: workloads and metrics shared by the benchmark programs.
+# ROS-free core: the whole loop in one process, workloads and metrics of the benchmark programs.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(asu_bench ${CORE_SOURCES})
 target_link_libraries(asu_bench ${catkin_LIBRARIES})
 
 add_executable(asu_mapping_bench tools/mapping_bench.cpp)
 target_link_libraries(asu_mapping_bench asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
+add_executable(asu_planner_bench tools/planner_bench.cpp)
+target_link_libraries(asu_planner_bench asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
+install(TARGETS asu_bench asu_mapping_bench asu_planner_bench
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   file(GLOB TESTS CONFIGURE_DEPENDS test/*_test.cpp)
-  catkin_add_gtest(asu_bench_test ${TESTS})
-  target_link_libraries(asu_bench_test asu_bench ${GTEST_MAIN_LIBRARIES})
+  if(TESTS)
+    catkin_add_gtest(asu_bench_test ${TESTS})
+    target_link_libraries(asu_bench_test asu_bench ${GTEST_MAIN_LIBRARIES})
+  endif()
 endif()

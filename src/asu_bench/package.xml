@@ -2,7 +2,7 @@
 <package format="2">
   <name>asu_bench</name>
   <version>0.1.0</version>
-  <description>Headless, ROS-free benchmarks of the ASU cores on seeded workloads (mapping today; the whole loop next).</description>
+  <description>Headless, ROS-free benchmarks of the ASU cores on seeded workloads (mapping, the planner's replanning, the whole exploration loop).</description>
   <maintainer email="dev@asu.local">ASU developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
@@ -10,5 +10,9 @@
   <depend>asu_sim</depend>
   <depend>asu_fusion</depend>
   <depend>asu_occupancy</depend>
+  <depend>asu_semantic</depend>
+  <depend>asu_planner</depend>
+  <depend>libopencv-dev</depend>
+  <depend>nlohmann-json3-dev</depend>
   <test_depend>rosunit</test_depend>
 </package>

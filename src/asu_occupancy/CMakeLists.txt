@@ -12,7 +12,7 @@ find_package(octomap REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES asu_occupancy
+  LIBRARIES asu_occupancy asu_occupancy_ros
   CATKIN_DEPENDS asu_core
   DEPENDS EIGEN3 OCTOMAP
 )

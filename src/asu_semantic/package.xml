@@ -9,7 +9,6 @@
   <depend>asu_core</depend>
   <depend>asu_fusion</depend>
   <depend>asu_sim</depend>
-  <depend>asu_bench</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>nlohmann-json3-dev</depend>

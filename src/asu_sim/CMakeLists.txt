@@ -59,13 +59,15 @@ target_link_libraries(asu_sim_bench asu_sim nlohmann_json::nlohmann_json)
 # ROS adapter and node.
 file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 add_library(asu_sim_ros ${ROS_SOURCES})
-target_link_libraries(asu_sim_ros asu_sim ${catkin_LIBRARIES})
+target_link_libraries(asu_sim_ros asu_sim nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
 add_dependencies(asu_sim_ros ${catkin_EXPORTED_TARGETS})
 add_executable(asu_sim_node src/nodes/asu_sim_node.cpp)
 target_link_libraries(asu_sim_node asu_sim_ros)
+add_executable(asu_sim_referee src/nodes/asu_sim_referee.cpp)
+target_link_libraries(asu_sim_referee asu_sim_ros)
 
 install(TARGETS asu_sim asu_sim_scene asu_sim_world asu_sim_render asu_sim_physics asu_sim_ros
-        asu_sim_node asu_scene_tool asu_sim_bench
+        asu_sim_node asu_sim_referee asu_scene_tool asu_sim_bench
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -16,7 +16,7 @@
 #include <string>
 #include <unordered_set>
 
-#include "asu_bench/survey_trajectory.h"
+#include "asu_sim/survey_trajectory.h"
 #include "asu_core/timing.h"
 #include "asu_fusion/mesh_extractor.h"
 #include "asu_fusion/mesh_io.h"
@@ -91,11 +91,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   const sim::RobotConfig robot;
-  bench::SurveyConfig survey;
+  sim::SurveyConfig survey;
   survey.num_frames = frames;
   survey.seed = seed;
-  std::vector<bench::SurveyPose> poses;
-  if (Status s = bench::MakeSurveyTrajectory(scene, robot, survey, &poses); !s.ok()) {
+  std::vector<sim::SurveyPose> poses;
+  if (Status s = sim::MakeSurveyTrajectory(scene, robot, survey, &poses); !s.ok()) {
     std::cerr << "trajectory: " << s.message() << "\n";
     return 1;
   }

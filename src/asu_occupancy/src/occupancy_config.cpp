@@ -57,6 +57,10 @@ Status OccupancyConfig::validate() const {
   if (frontier_max_z_m - frontier_min_z_m < voxel_size_m) {
     return Status::Error("frontier_max_z_m - frontier_min_z_m must be at least voxel_size_m");
   }
+  // 8^3 = 512 voxels keep a cell's counts far inside uint16.
+  if (info_cell_voxels < 1 || info_cell_voxels > 8) {
+    return Status::Error("info_cell_voxels must be in [1, 8]");
+  }
   return Status::Ok();
 }
 

@@ -1,6 +1,9 @@
 #include "asu_occupancy/occupancy_entropy.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include <octomap/octomap_utils.h>
 
 #include "asu_occupancy/octree_keys.h"
 
@@ -18,6 +21,27 @@ double BinaryEntropyNats(float log_odds) {
   const double a = std::fabs(static_cast<double>(log_odds));
   const double e = std::exp(-a);
   return std::log1p(e) + a * e / (1.0 + e);
+}
+
+double ExpectedGainNats(float log_odds, float hit_log_odds, float miss_log_odds, float clamp_min,
+                        float clamp_max) {
+  const float l = std::isnan(log_odds) ? 0.0f : log_odds;
+  // The same float steps as OccupancyMap::stage (OctoMap's updateNodeLogOdds).
+  const auto clamped = [&](float v) {
+    return v < clamp_min ? clamp_min : (v > clamp_max ? clamp_max : v);
+  };
+  const float l_hit = clamped(l + hit_log_odds);
+  const float l_miss = clamped(l + miss_log_odds);
+  const double p = OccupancyProbability(l);
+  const double expected_after =
+      p * BinaryEntropyNats(l_hit) + (1.0 - p) * BinaryEntropyNats(l_miss);
+  return std::max(0.0, BinaryEntropyNats(l) - expected_after);
+}
+
+double UnknownVoxelGainNats(const OccupancyConfig& config) {
+  return ExpectedGainNats(
+      std::nanf(""), octomap::logodds(config.prob_hit), octomap::logodds(config.prob_miss),
+      octomap::logodds(config.clamping_min_prob), octomap::logodds(config.clamping_max_prob));
 }
 
 std::int64_t QuantizedEntropy(float log_odds) {

@@ -36,7 +36,8 @@ OccupancyMap::OccupancyMap(const OccupancyConfig& config)
       caster_(config.voxel_size_m, std::max(config.max_range_m, config.nan_clear_range_m),
               config.free_ray_mode),
       frontiers_(config),
-      columns_(config) {
+      columns_(config),
+      info_(config) {
   assert(config.validate().ok());
 }
 
@@ -143,11 +144,19 @@ void OccupancyMap::integrate(const FrameKeys& keys, InsertStats* stats) {
       distance_stale_ = true;
     }
   }
-  // Frontier checks read neighbours, so they run once the mirror holds the whole frame.
+  // Frontier checks read neighbours, so they run once the mirror holds the whole frame. Every
+  // changed value changes its information cell; a voxel that became known may also change the
+  // frontier flags of its 6 neighbours (those FrontierTracker::onClassChange rechecks).
   for (const Change& c : changes_) {
     const VoxelClass before = ClassOfLogOdds(c.before);
     if (before != ClassOfLogOdds(c.after)) frontiers_.onClassChange(c.key, before, &mirror_);
+    if (before == VoxelClass::kUnknown) {
+      info_.markVoxelAndNeighbours(c.key);
+    } else {
+      info_.markVoxel(c.key);
+    }
   }
+  info_.refresh(mirror_);
 }
 
 float OccupancyMap::logOdds(const VoxelIndex& v) const {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -46,6 +47,45 @@ TEST(Entropy, PerVoxelAfterHitsAndMisses) {
   // Clamped after five misses: p = 0.1192.
   for (int i = 0; i < 5; ++i) map.integrateVoxels({}, {VoxelIndex(4, 5, 6)});
   EXPECT_NEAR(map.occupancyProbability(VoxelIndex(4, 5, 6)), 0.1192, 1e-4);
+}
+
+// Hand-computed (H(L) - p H(L_hit) - (1 - p) H(L_miss) with the float clamps) for 0.7 / 0.4,
+// clamping 0.1192 / 0.971 (L in [-2.000028, 3.511031]).
+TEST(ExpectedGain, MatchesHandComputedValues) {
+  const OccupancyConfig config;
+  const float hit = octomap::logodds(0.7), miss = octomap::logodds(0.4);
+  const float lo = octomap::logodds(0.1192), hi = octomap::logodds(0.971);
+  const auto gain = [&](float l) { return ExpectedGainNats(l, hit, miss, lo, hi); };
+  // Unknown: H(0) - (H(0.847) + H(-0.405)) / 2 = 0.693147 - (0.610864 + 0.673012) / 2.
+  EXPECT_NEAR(gain(std::nanf("")), 0.0512092, 1e-6);
+  EXPECT_EQ(gain(std::nanf("")), gain(0.0f));
+  EXPECT_EQ(UnknownVoxelGainNats(config), gain(0.0f));
+  // At a clamp one more observation can only move the voxel towards p = 0.5 (or not at all).
+  EXPECT_EQ(gain(lo), 0.0);
+  EXPECT_EQ(gain(hi), 0.0);
+  // Repeated misses: one, two, three, four misses, then the lower clamp. Not monotone: the
+  // hit branch's entropy falls faster than H(L) between two and four misses.
+  const double after_misses[] = {0.0349354, 0.0318704, 0.0375036, 0.0398844, 0.0};
+  float l = 0.0f;
+  for (double expected : after_misses) {
+    l = std::max(lo, l + miss);
+    EXPECT_NEAR(gain(l), expected, 1e-6) << l;
+    EXPECT_LT(gain(l), gain(0.0f)) << l;  // a seen-free voxel tells less than an unknown one
+  }
+  EXPECT_EQ(l, lo);
+  // Repeated hits: 0.108, 0.130, 0.103, 0.0105, then the upper clamp.
+  const double after_hits[] = {0.1079619, 0.1298871, 0.1033604, 0.0105190, 0.0};
+  l = 0.0f;
+  for (double expected : after_hits) {
+    l = std::min(hi, l + hit);
+    EXPECT_NEAR(gain(l), expected, 1e-6) << l;
+  }
+  EXPECT_EQ(l, hi);
+  // Another sensor model: 0.9 / 0.2, H(0) - (H(2.197) + H(-1.386)) / 2.
+  OccupancyConfig sharp;
+  sharp.prob_hit = 0.9;
+  sharp.prob_miss = 0.2;
+  EXPECT_NEAR(UnknownVoxelGainNats(sharp), 0.2804045, 1e-6);
 }
 
 TEST(Entropy, IncrementalTotalEqualsFullTraversal) {

@@ -64,7 +64,7 @@ TEST(BenchScene, SurveyStartMovesIntoTheLargestFreeRegion) {
   sim::Scene scene;
   ASSERT_TRUE(sim::GenerateHouse(sim::HouseConfig(), 3001, &scene).ok());
   const sim::RobotConfig robot;
-  const bench::SurveyConfig survey = BenchSurveyConfig(DatasetExportConfig(), 3001);
+  const sim::SurveyConfig survey = BenchSurveyConfig(DatasetExportConfig(), 3001);
   // A start outside the house is moved onto the nearest free cell of the largest region.
   sim::Scene moved = scene;
   moved.start_pose.x_m = scene.bounds().max().x() + 5.0;

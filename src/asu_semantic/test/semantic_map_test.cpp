@@ -6,7 +6,7 @@
 #include <fstream>
 #include <random>
 
-#include "asu_bench/survey_trajectory.h"
+#include "asu_sim/survey_trajectory.h"
 #include "asu_fusion/tsdf_integrator.h"
 #include "asu_semantic/semantic_input.h"
 #include "asu_semantic/semantic_map.h"
@@ -32,7 +32,7 @@ std::shared_ptr<SemanticModel> LoadShipped(int batch = 16) {
 // A small generated house scanned along a short survey; frames are integrated on demand.
 struct Scan {
   sim::Scene scene;
-  std::vector<bench::SurveyPose> poses;
+  std::vector<sim::SurveyPose> poses;
   std::unique_ptr<sim::Renderer> renderer;
   fusion::TsdfVolume volume{fusion::TsdfConfig()};
   fusion::TsdfIntegrator integrator;
@@ -44,11 +44,11 @@ struct Scan {
       sim::HouseConfig house;
       house.target_floor_area_m2 = 70.0;
       if (!sim::GenerateHouse(house, seed, &scene).ok()) continue;
-      bench::SurveyConfig survey;
+      sim::SurveyConfig survey;
       survey.num_frames = frames;
       survey.seed = seed;
       poses.clear();
-      if (bench::MakeSurveyTrajectory(scene, sim::RobotConfig(), survey, &poses).ok() &&
+      if (sim::MakeSurveyTrajectory(scene, sim::RobotConfig(), survey, &poses).ok() &&
           static_cast<int>(poses.size()) >= frames)
         break;
     }

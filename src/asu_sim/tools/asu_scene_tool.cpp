@@ -1,5 +1,5 @@
 // asu_scene_tool: generate, inspect, render and take ground truth from scenes without ROS.
-//   generate --seed N --out FILE [--area M2]
+//   generate --seed N --out FILE [--area M2] [--rooms N] [--min-area M2] [--max-area M2]
 //   info SCENE_OR_WORLD [--json OUT] [--class-map FILE]
 //   render SCENE --pose x,y,yaw,pan --out DIR [--noise none|gaussian|kinect] [--noise-seed N]
 //   ground-truth SCENE --out FILE.ply [--voxel-size M]
@@ -27,7 +27,7 @@ using namespace asu;
 using namespace asu::sim;
 
 constexpr const char* kUsage =
-    "usage: asu_scene_tool generate --seed N --out FILE.yaml [--area M2]\n"
+    "usage: asu_scene_tool generate --seed N --out FILE.yaml [--area M2] [--rooms N] [--min-area M2] [--max-area M2]\n"
     "       asu_scene_tool info SCENE [--json OUT] [--class-map FILE]\n"
     "       asu_scene_tool render SCENE --pose x,y,yaw,pan --out DIR [--noise MODEL] [--noise-seed N]\n"
     "       asu_scene_tool ground-truth SCENE --out FILE.ply [--voxel-size M]\n"
@@ -101,6 +101,17 @@ int Generate(const Args& args) {
   if (args.has("area") && !ParseNumber(args.get("area"), &area)) return Fail("generate: --area must be a number");
   HouseConfig config;
   config.target_floor_area_m2 = area;
+  double rooms = 0;
+  if (args.has("rooms")) {
+    if (!ParseNumber(args.get("rooms"), &rooms) || rooms < 1) return Fail("generate: --rooms must be a number >= 1");
+    config.min_rooms = config.max_rooms = static_cast<int>(rooms);
+  }
+  if (args.has("min-area") && !ParseNumber(args.get("min-area"), &config.min_floor_area_m2)) {
+    return Fail("generate: --min-area must be a number");
+  }
+  if (args.has("max-area") && !ParseNumber(args.get("max-area"), &config.max_floor_area_m2)) {
+    return Fail("generate: --max-area must be a number");
+  }
   Scene scene;
   Stopwatch watch;
   if (Status s = GenerateHouse(config, static_cast<std::uint32_t>(seed), &scene); !s.ok()) return Fail(s.message());

@@ -39,6 +39,8 @@ struct OccupancyConfig {
   double frontier_max_z_m = 2.0;
   double obstacle_min_z_m = 0.05;  // occupied voxels with centre z in this band are obstacles
   double obstacle_max_z_m = 1.2;
+  // Edge of the coarse information cells (coarse_info_layer.h) in voxels: 4 -> 0.2 m cells.
+  int info_cell_voxels = 4;
 
   // Says what is wrong, naming the field.
   Status validate() const;

@@ -1,12 +1,14 @@
 // The occupancy map: an OctoMap OcTree on the shared 5 cm grid, updated by a fast frame inserter,
 // with the layers derived from it kept incrementally per frame: frontier voxels, the 2-D
-// obstacle map (and its distance field on request), and the occupancy entropy totals.
+// obstacle map (and its distance field on request), the occupancy entropy totals, and the coarse
+// information cells of the planner.
 //
 // One frame: PixelRaysOf -> FrameRayCaster (hit / free keys, frame-local bitmaps) -> the mirror
 // decides which updates can change a node (a miss on a voxel clamped at the minimum, or a hit at
 // the maximum, cannot) and computes the new values -> the changed keys, sorted by Morton code,
 // go into the tree in one pass (ApplySortedUpdates) -> class changes feed the frontier and the
-// 2-D layers, value changes the entropy total.
+// 2-D layers, value changes the entropy total; the cells of changed voxels (and of the
+// neighbours whose frontier flag was rechecked) are recomputed in the coarse information layer.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +20,7 @@
 
 #include "asu_core/status.h"
 #include "asu_core/transform.h"
+#include "asu_occupancy/coarse_info_layer.h"
 #include "asu_occupancy/depth_frame.h"
 #include "asu_occupancy/frame_ray_caster.h"
 #include "asu_occupancy/frontier_tracker.h"
@@ -71,6 +74,11 @@ class OccupancyMap {
   std::size_t numFrontier() const { return frontiers_.size(); }
   std::vector<VoxelIndex> frontierVoxels() const;  // sorted by Morton code
 
+  // Coarse information cells (coarse_info_layer.h), up to date after every insertFrame/integrate.
+  const CoarseInfoLayer& infoLayer() const { return info_; }
+  // Cells whose information changed since the last call, sorted by (x, y, z).
+  std::vector<Eigen::Vector3i> takeChangedInfoCells() { return info_.takeChanged(); }
+
   ObstacleGrid obstacleGrid() const { return columns_.grid(); }
   // The exact distance field of the current obstacle grid (recomputed when the grid changed).
   const DistanceField& obstacleDistance();
@@ -99,6 +107,7 @@ class OccupancyMap {
   FrontierTracker frontiers_;
   ObstacleColumns columns_;
   EntropyTotals entropy_;
+  CoarseInfoLayer info_;
   std::size_t num_occupied_ = 0, num_free_ = 0;
   bool distance_stale_ = true;
   DistanceField distance_;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "asu_occupancy/occupancy_entropy.h"
 #include "asu_occupancy/octomap_io.h"
 #include "asu_ros_common/ros/conversions.h"
 
@@ -155,6 +156,84 @@ void ToVoxelCloudMsg(const std::vector<VoxelIndex>& voxels, double voxel_size_m,
     ++y;
     ++z;
   }
+}
+
+void ToOccupancyInfoMsg(const CoarseInfoLayer& layer, const OccupancyConfig& config,
+                        asu_msgs::OccupancyInfo* msg) {
+  msg->voxel_size_m = config.voxel_size_m;
+  msg->cell_voxels = static_cast<std::uint16_t>(layer.cellVoxels());
+  msg->unknown_voxel_gain_nats = UnknownVoxelGainNats(config);
+  const auto cells = layer.sortedCells();
+  msg->cells.clear();
+  msg->known.clear();
+  msg->occupied.clear();
+  msg->frontier.clear();
+  msg->geometry_info_nats.clear();
+  msg->cells.reserve(3 * cells.size());
+  msg->known.reserve(cells.size());
+  msg->occupied.reserve(cells.size());
+  msg->frontier.reserve(cells.size());
+  msg->geometry_info_nats.reserve(cells.size());
+  for (const auto& [index, cell] : cells) {
+    msg->cells.insert(msg->cells.end(), {index.x(), index.y(), index.z()});
+    msg->known.push_back(cell.known);
+    msg->occupied.push_back(cell.occupied);
+    msg->frontier.push_back(cell.frontier);
+    msg->geometry_info_nats.push_back(cell.geometry_info_nats);
+  }
+}
+
+Status FromOccupancyInfoMsg(const asu_msgs::OccupancyInfo& msg, OccupancyInfoData* out) {
+  if (!(std::isfinite(msg.voxel_size_m) && msg.voxel_size_m > 0.0)) {
+    return Status::Error("occupancy info: voxel_size_m must be positive and finite");
+  }
+  if (msg.cell_voxels == 0) return Status::Error("occupancy info: cell_voxels is 0");
+  if (!(std::isfinite(msg.unknown_voxel_gain_nats) && msg.unknown_voxel_gain_nats >= 0.0)) {
+    return Status::Error("occupancy info: unknown_voxel_gain_nats must be finite and >= 0");
+  }
+  if (msg.cells.size() % 3 != 0) {
+    return Status::Error("occupancy info: cells holds " + std::to_string(msg.cells.size()) +
+                         " values, not x, y, z triples");
+  }
+  const std::size_t n = msg.cells.size() / 3;
+  if (msg.known.size() != n || msg.occupied.size() != n || msg.frontier.size() != n ||
+      msg.geometry_info_nats.size() != n) {
+    return Status::Error("occupancy info: " + std::to_string(n) +
+                         " cells but known, occupied, frontier, geometry_info_nats hold " +
+                         std::to_string(msg.known.size()) + ", " +
+                         std::to_string(msg.occupied.size()) + ", " +
+                         std::to_string(msg.frontier.size()) + ", " +
+                         std::to_string(msg.geometry_info_nats.size()) + " values");
+  }
+  const int volume = int(msg.cell_voxels) * msg.cell_voxels * msg.cell_voxels;
+  OccupancyInfoData data;
+  data.voxel_size_m = msg.voxel_size_m;
+  data.cell_voxels = msg.cell_voxels;
+  data.unknown_voxel_gain_nats = msg.unknown_voxel_gain_nats;
+  data.cells.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    CoarseInfoLayer::Cell cell;
+    cell.known = msg.known[i];
+    cell.occupied = msg.occupied[i];
+    cell.frontier = msg.frontier[i];
+    cell.geometry_info_nats = msg.geometry_info_nats[i];
+    if (!(std::isfinite(cell.geometry_info_nats) && cell.geometry_info_nats >= 0.0f)) {
+      return Status::Error("occupancy info: cell " + std::to_string(i) +
+                           " has a non-finite or negative geometry_info_nats");
+    }
+    // Frontier voxels are free: occupied and frontier voxels are disjoint known voxels.
+    if (cell.known > volume || cell.occupied + cell.frontier > cell.known) {
+      return Status::Error("occupancy info: cell " + std::to_string(i) + " counts known " +
+                           std::to_string(cell.known) + ", occupied " +
+                           std::to_string(cell.occupied) + ", frontier " +
+                           std::to_string(cell.frontier) + " (cell of " + std::to_string(volume) +
+                           " voxels)");
+    }
+    data.cells.emplace_back(
+        Eigen::Vector3i(msg.cells[3 * i], msg.cells[3 * i + 1], msg.cells[3 * i + 2]), cell);
+  }
+  *out = std::move(data);
+  return Status::Ok();
 }
 
 }  // namespace asu::occupancy::ros_conv

@@ -1,5 +1,6 @@
 #include "asu_occupancy/ros/occupancy_server.h"
 
+#include <asu_msgs/OccupancyInfo.h>
 #include <asu_msgs/OccupancyStatus.h>
 #include <asu_msgs/Octomap.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -25,6 +26,7 @@ OccupancyServer::OccupancyServer(ros::NodeHandle nh, ros::NodeHandle nh_private,
   grid_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("obstacle_map", 1, true);
   distance_pub_ = nh_.advertise<sensor_msgs::Image>("obstacle_distance", 1, true);
   frontier_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("frontiers", 1, true);
+  info_pub_ = nh_.advertise<asu_msgs::OccupancyInfo>("occupancy_info", 1, true);
   octomap_pub_ = nh_.advertise<asu_msgs::Octomap>("octomap_binary", 1, true);
   status_pub_ = nh_.advertise<asu_msgs::OccupancyStatus>("occupancy_status", 10);
   save_srv_ = nh_.advertiseService("save_octomap", &OccupancyServer::onSaveOctomap, this);
@@ -148,6 +150,11 @@ void OccupancyServer::publishMaps(const ros::Time& stamp) {
   cloud.header = header;
   ros_conv::ToVoxelCloudMsg(map_->frontierVoxels(), params_.map.voxel_size_m, &cloud);
   frontier_pub_.publish(cloud);
+  // The full set of cells every time: a late subscriber (the planner) needs no history.
+  asu_msgs::OccupancyInfo info;
+  info.header = header;
+  ros_conv::ToOccupancyInfoMsg(map_->infoLayer(), params_.map, &info);
+  info_pub_.publish(info);
 }
 
 void OccupancyServer::publishOctomap(const ros::Time& stamp) {

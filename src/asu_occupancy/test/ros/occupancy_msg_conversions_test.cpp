@@ -107,6 +107,63 @@ TEST(OctomapMsg, RoundTrip) {
   EXPECT_FALSE(ros_conv::FromOctomapMsg(wrong, &back).ok());
 }
 
+TEST(OccupancyInfoMsg, RoundTrip) {
+  OccupancyMap map{OccupancyConfig()};
+  std::vector<VoxelIndex> free;
+  for (int x = -6; x < 6; ++x) {
+    for (int y = -3; y < 3; ++y) free.emplace_back(x, y, 5);
+  }
+  map.integrateVoxels({VoxelIndex(1, 1, 5), VoxelIndex(-7, 2, 9)}, free);
+  asu_msgs::OccupancyInfo msg;
+  ros_conv::ToOccupancyInfoMsg(map.infoLayer(), map.config(), &msg);
+  EXPECT_DOUBLE_EQ(msg.voxel_size_m, 0.05);
+  EXPECT_EQ(msg.cell_voxels, 4);
+  EXPECT_NEAR(msg.unknown_voxel_gain_nats, 0.0512092, 1e-6);
+  // Cells x -2..1, y -1..0 at z 1, and (-2, 0, 2) of the second hit; sorted by (x, y, z).
+  ASSERT_EQ(msg.known.size(), 9u);
+  ASSERT_EQ(msg.cells.size(), 27u);
+  EXPECT_EQ(std::vector<int>(msg.cells.begin(), msg.cells.begin() + 9),
+            (std::vector<int>{-2, -1, 1, -2, 0, 1, -2, 0, 2}));
+  EXPECT_EQ(msg.known[2], 1);
+  EXPECT_EQ(msg.occupied[2], 1);
+  std::size_t known = 0;
+  for (std::uint16_t k : msg.known) known += k;
+  EXPECT_EQ(known, free.size() + 1);  // (1, 1, 5) is among the free voxels: hits win
+
+  OccupancyInfoData data;
+  ASSERT_TRUE(ros_conv::FromOccupancyInfoMsg(msg, &data).ok());
+  EXPECT_EQ(data.cell_voxels, 4);
+  EXPECT_DOUBLE_EQ(data.voxel_size_m, 0.05);
+  EXPECT_EQ(data.unknown_voxel_gain_nats, msg.unknown_voxel_gain_nats);
+  ASSERT_EQ(data.cells.size(), map.infoLayer().cells().size());
+  for (const auto& [index, cell] : data.cells) {
+    const CoarseInfoLayer::Cell* original = map.infoLayer().find(index);
+    ASSERT_NE(original, nullptr);
+    EXPECT_EQ(cell, *original);
+  }
+  EXPECT_EQ(data.cells, map.infoLayer().sortedCells());
+
+  const auto rejects = [&](void (*change)(asu_msgs::OccupancyInfo*)) {
+    asu_msgs::OccupancyInfo bad = msg;
+    change(&bad);
+    OccupancyInfoData out = data;
+    const Status s = ros_conv::FromOccupancyInfoMsg(bad, &out);
+    EXPECT_EQ(out.cells, data.cells);  // untouched
+    return !s.ok();
+  };
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->cells.pop_back(); }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->known.pop_back(); }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->frontier.push_back(0); }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->geometry_info_nats.pop_back(); }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->cell_voxels = 0; }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->voxel_size_m = NAN; }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->unknown_voxel_gain_nats = INFINITY; }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->geometry_info_nats[3] = NAN; }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->known[0] = 65; }));
+  EXPECT_TRUE(rejects([](asu_msgs::OccupancyInfo* m) { m->occupied[1] = m->known[1]; }));
+  EXPECT_FALSE(rejects([](asu_msgs::OccupancyInfo* m) { m->header.frame_id = "map"; }));
+}
+
 TEST(GridMsgs, OccupancyGridAndDistanceImageShareTheGeometry) {
   ObstacleGrid grid;
   grid.geometry.min_ix = -3;

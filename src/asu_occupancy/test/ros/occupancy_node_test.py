@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest of asu_occupancy_node fed by asu_sim_node: obstacle_map, obstacle_distance, frontiers,
-octomap_binary and occupancy_status come out in the map frame with sensible contents; a NaN depth
+occupancy_info, octomap_binary and occupancy_status come out in the map frame with sensible
+contents; a NaN depth
 frame, a wrong encoding and a size mismatch sent to the node's inputs are dropped and counted,
 and the node goes on inserting the simulator's frames; save_octomap writes a .bt file."""
 import math
@@ -11,7 +12,7 @@ import unittest
 
 import rospy
 import rostest
-from asu_msgs.msg import OccupancyStatus, Octomap
+from asu_msgs.msg import OccupancyInfo, OccupancyStatus, Octomap
 from asu_msgs.srv import FilePath
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
@@ -31,11 +32,12 @@ class OccupancyNodeTest(unittest.TestCase):
             rospy.Subscriber("obstacle_distance", Image, cls.keep, callback_args="distance"),
             rospy.Subscriber("frontiers", PointCloud2, cls.keep, callback_args="frontiers"),
             rospy.Subscriber("octomap_binary", Octomap, cls.keep, callback_args="octomap"),
+            rospy.Subscriber("occupancy_info", OccupancyInfo, cls.keep, callback_args="info"),
             rospy.Subscriber("occupancy_status", OccupancyStatus, cls.on_status, queue_size=100),
         ]
         cls.depth_pub = rospy.Publisher("camera/depth/image_raw", Image, queue_size=5)
         cls.info_pub = rospy.Publisher("camera/rgb/camera_info", CameraInfo, queue_size=5)
-        cls.wait_for(lambda: len(cls.last) == 4 and cls.statuses, 90.0, "no output from the node")
+        cls.wait_for(lambda: len(cls.last) == 5 and cls.statuses, 90.0, "no output from the node")
 
     @classmethod
     def keep(cls, msg, name):
@@ -103,6 +105,27 @@ class OccupancyNodeTest(unittest.TestCase):
         self.assertGreater(status.num_occupied, 100)
         self.assertGreater(status.total_entropy_nats, 0.0)
         self.assertTrue(0.0 < status.mean_entropy_nats < math.log(2.0))
+
+    def test_occupancy_info_has_cells(self):
+        self.wait_for(lambda: sum(self.last["info"].known) > 1000, 30.0, "occupancy_info empty")
+        with self.lock:
+            info = self.last["info"]
+        self.assertEqual(info.cell_voxels, 4)
+        self.assertAlmostEqual(info.voxel_size_m, 0.05)
+        self.assertAlmostEqual(info.unknown_voxel_gain_nats, 0.0512092, places=6)
+        n = len(info.known)
+        self.assertEqual(len(info.cells), 3 * n)
+        for name in ("occupied", "frontier", "geometry_info_nats"):
+            self.assertEqual(len(getattr(info, name)), n, name)
+        cells = [tuple(info.cells[3 * i:3 * i + 3]) for i in range(n)]
+        self.assertEqual(cells, sorted(set(cells)))  # sorted by (x, y, z), unique
+        for i in range(n):
+            self.assertTrue(0 < info.known[i] <= 64)
+            self.assertLessEqual(info.occupied[i] + info.frontier[i], info.known[i])
+            self.assertTrue(0.0 <= info.geometry_info_nats[i] <= info.known[i] * math.log(2.0))
+        self.assertGreater(sum(info.occupied), 100)
+        self.assertGreater(sum(info.frontier), 0)
+        self.assertGreater(sum(info.geometry_info_nats), 0.0)
 
     def publish_pair(self, image, width, height):
         stamp = rospy.Time.now() - rospy.Duration(0.0123)  # never one of the simulator's stamps

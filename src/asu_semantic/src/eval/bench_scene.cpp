@@ -19,7 +19,7 @@ Status SeedError(std::uint32_t seed, const std::string& what) {
 // Start placement, trajectory and renderer of a loaded scene; `what` names it in errors.
 Status Survey(const DatasetExportConfig& config, std::uint32_t seed, const std::string& what,
               BenchScene* out) {
-  const bench::SurveyConfig survey = BenchSurveyConfig(config, seed);
+  const sim::SurveyConfig survey = BenchSurveyConfig(config, seed);
   if (Status s = survey.validate(); !s.ok())
     return Status::Error(what + ": survey: " + s.message());
   const sim::RobotConfig robot;
@@ -29,7 +29,7 @@ Status Survey(const DatasetExportConfig& config, std::uint32_t seed, const std::
                          std::to_string(survey.clearance_m) + " m");
   }
   out->poses.clear();
-  if (Status s = bench::MakeSurveyTrajectory(out->scene, robot, survey, &out->poses); !s.ok()) {
+  if (Status s = sim::MakeSurveyTrajectory(out->scene, robot, survey, &out->poses); !s.ok()) {
     return Status::Error(what + ": survey trajectory: " + s.message());
   }
   out->render = sim::RenderConfig();
@@ -42,8 +42,8 @@ Status Survey(const DatasetExportConfig& config, std::uint32_t seed, const std::
 
 }  // namespace
 
-bench::SurveyConfig BenchSurveyConfig(const DatasetExportConfig& config, std::uint32_t seed) {
-  bench::SurveyConfig survey;
+sim::SurveyConfig BenchSurveyConfig(const DatasetExportConfig& config, std::uint32_t seed) {
+  sim::SurveyConfig survey;
   survey.num_frames = config.frames;
   survey.seed = seed;
   survey.step_m = config.step_m;

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "asu_bench/survey_trajectory.h"
+#include "asu_sim/survey_trajectory.h"
 #include "asu_core/timing.h"
 #include "asu_fusion/tsdf_integrator.h"
 #include "asu_semantic/eval/npy_writer.h"
@@ -221,7 +221,7 @@ Status SeedError(std::uint32_t seed, const std::string& what) {
 
 }  // namespace
 
-double PlaceSurveyStart(const sim::RobotConfig& robot, const bench::SurveyConfig& survey,
+double PlaceSurveyStart(const sim::RobotConfig& robot, const sim::SurveyConfig& survey,
                         sim::Scene* scene) {
   const sim::FreeSpaceGrid grid = sim::BuildFreeSpaceGrid(
       *scene, robot.body_radius_m + survey.clearance_m, robot.camera_height_m);
@@ -291,7 +291,7 @@ Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t see
   }
   summary->floor_area_m2 = scene.floor_area_m2;
 
-  bench::SurveyConfig survey;
+  sim::SurveyConfig survey;
   survey.num_frames = config.frames;
   survey.seed = seed;
   survey.step_m = config.step_m;
@@ -303,8 +303,8 @@ Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t see
     return SeedError(seed, "survey: no free space with clearance " +
                                std::to_string(survey.clearance_m) + " m in the house");
   }
-  std::vector<bench::SurveyPose> poses;
-  if (Status s = bench::MakeSurveyTrajectory(scene, robot, survey, &poses); !s.ok()) {
+  std::vector<sim::SurveyPose> poses;
+  if (Status s = sim::MakeSurveyTrajectory(scene, robot, survey, &poses); !s.ok()) {
     return SeedError(seed, "survey trajectory: " + s.message());
   }
   if (static_cast<int>(poses.size()) < missing.back()) {

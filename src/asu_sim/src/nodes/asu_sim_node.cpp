@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   request.path = params.scene_file;
   request.seed = static_cast<std::uint32_t>(params.seed);
   request.class_map_path = params.class_map;
-  request.house.target_floor_area_m2 = params.target_floor_area_m2;
+  request.house = params.house;
   asu::sim::Scene scene;
   std::vector<std::string> report;
   if (asu::Status s = asu::sim::LoadSceneFromRequest(request, &scene, &report); !s.ok()) {

@@ -17,7 +17,11 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   std::string noise_model = DepthNoiseModelName(render.noise.model);
   const bool ok =
       ReadParam(nh, "scene_file", &p->scene_file, &e) && ReadParam(nh, "seed", &p->seed, &e) &&
-      ReadParam(nh, "target_floor_area_m2", &p->target_floor_area_m2, &e) &&
+      ReadParam(nh, "target_floor_area_m2", &p->house.target_floor_area_m2, &e) &&
+      ReadParam(nh, "min_rooms", &p->house.min_rooms, &e) &&
+      ReadParam(nh, "max_rooms", &p->house.max_rooms, &e) &&
+      ReadParam(nh, "min_floor_area_m2", &p->house.min_floor_area_m2, &e) &&
+      ReadParam(nh, "max_floor_area_m2", &p->house.max_floor_area_m2, &e) &&
       ReadParam(nh, "class_map", &p->class_map, &e) &&
       ReadParam(nh, "real_time_factor", &p->real_time_factor, &e) &&
       ReadParam(nh, "odom_rate_hz", &p->odom_rate_hz, &e) &&
@@ -62,7 +66,8 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   if (!(p->clock_step_s >= robot.physics_step_s && p->clock_step_s <= 0.1)) {
     return Status::Error("parameter ~clock_step_s must be in [physics_step_s, 0.1]");
   }
-  if (!(p->target_floor_area_m2 >= 0.0)) return Status::Error("parameter ~target_floor_area_m2 must be >= 0");
+  if (!(p->house.target_floor_area_m2 >= 0.0)) return Status::Error("parameter ~target_floor_area_m2 must be >= 0");
+  if (Status s = p->house.validate(); !s.ok()) return Status::Error("parameter: " + s.message());
   for (const std::string* frame : {&p->map_frame, &p->odom_frame, &p->base_frame, &p->pan_frame,
                                    &p->optical_frame}) {
     if (frame->empty()) return Status::Error("frame parameters (~map_frame ...) must not be empty");

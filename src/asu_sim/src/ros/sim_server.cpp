@@ -216,7 +216,7 @@ bool SimServer::onLoadScene(asu_msgs::LoadScene::Request& req, asu_msgs::LoadSce
   request.path = req.path;
   request.seed = req.seed;
   request.class_map_path = req.class_map_path;
-  request.house.target_floor_area_m2 = params_.target_floor_area_m2;
+  request.house = params_.house;
   Scene scene;
   std::vector<std::string> report;
   const Status s = LoadSceneFromRequest(request, &scene, &report);

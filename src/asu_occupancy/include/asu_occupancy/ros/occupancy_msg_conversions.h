@@ -1,6 +1,7 @@
 // Free functions between ROS messages and the occupancy core's types.
 #pragma once
 
+#include <asu_msgs/OccupancyInfo.h>
 #include <asu_msgs/Octomap.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -15,8 +16,10 @@
 #include "asu_core/pinhole_camera.h"
 #include "asu_core/status.h"
 #include "asu_core/transform.h"
+#include "asu_occupancy/coarse_info_layer.h"
 #include "asu_occupancy/depth_frame.h"
 #include "asu_occupancy/obstacle_map_2d.h"
+#include "asu_occupancy/occupancy_config.h"
 
 namespace asu::occupancy::ros_conv {
 
@@ -41,5 +44,14 @@ ObstacleGrid FromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg);
 // Voxel centres as an xyz float32 cloud (unordered, height 1).
 void ToVoxelCloudMsg(const std::vector<VoxelIndex>& voxels, double voxel_size_m,
                      sensor_msgs::PointCloud2* msg);
+
+// Every cell of the layer, sorted by (x, y, z), with the grid of config and the expected gain of
+// an unknown voxel under its sensor model; header left to the caller.
+void ToOccupancyInfoMsg(const CoarseInfoLayer& layer, const OccupancyConfig& config,
+                        asu_msgs::OccupancyInfo* msg);
+// The inverse. Malformed (an error, out untouched): cells not x, y, z triples, per-cell arrays of
+// another length, cell_voxels 0, a voxel size that is not positive and finite, a non-finite or
+// negative gain, counts beyond the cell's volume or occupied + frontier > known.
+Status FromOccupancyInfoMsg(const asu_msgs::OccupancyInfo& msg, OccupancyInfoData* out);
 
 }  // namespace asu::occupancy::ros_conv

@@ -15,7 +15,7 @@ namespace asu::occupancy {
 struct OccupancyNodeParams {
   OccupancyConfig map;
   std::string map_frame = "map";
-  double map_publish_rate_hz = 2.0;      // obstacle_map, obstacle_distance, frontiers
+  double map_publish_rate_hz = 2.0;  // obstacle_map, obstacle_distance, frontiers, occupancy_info
   double octomap_publish_rate_hz = 0.5;  // octomap_binary; 0 = only on request (save_octomap)
   double tf_timeout_s = 0.1;             // wait for map <- camera at the frame's stamp
   double max_frame_age_s = 1.0;          // older frames are dropped as stale; 0 = no limit

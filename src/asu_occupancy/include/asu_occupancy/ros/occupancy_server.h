@@ -1,8 +1,8 @@
 // The occupancy node's ROS face: synchronised depth image + camera_info in, the camera pose from
 // tf (map <- the image's frame at its stamp), the core OccupancyMap updated per frame; the 2-D
-// obstacle map, its distance field and the frontiers published at map_publish_rate_hz, the
-// octomap at octomap_publish_rate_hz, the status after every frame (inserted or dropped), and
-// the save_octomap service. Bad frames are dropped, counted and logged (throttled); the map
+// obstacle map, its distance field, the frontiers and the coarse information cells published at
+// map_publish_rate_hz, the octomap at octomap_publish_rate_hz, the status after every frame
+// (inserted or dropped), and the save_octomap service. Bad frames are dropped, counted and logged (throttled); the map
 // keeps what it has. Health (rates, latencies, drops per reason) goes to /diagnostics
 // (occupancy_diagnostics.h).
 #pragma once
@@ -55,7 +55,7 @@ class OccupancyServer {
   message_filters::Subscriber<sensor_msgs::Image> depth_sub_;
   message_filters::Subscriber<sensor_msgs::CameraInfo> info_sub_;
   message_filters::TimeSynchronizer<sensor_msgs::Image, sensor_msgs::CameraInfo> sync_;
-  ros::Publisher grid_pub_, distance_pub_, frontier_pub_, octomap_pub_, status_pub_;
+  ros::Publisher grid_pub_, distance_pub_, frontier_pub_, info_pub_, octomap_pub_, status_pub_;
   ros::ServiceServer save_srv_;
   OccupancyDiagnostics diagnostics_;
   DepthFrame frame_;  // reused between frames

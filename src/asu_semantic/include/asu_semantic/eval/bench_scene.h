@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "asu_bench/survey_trajectory.h"
+#include "asu_sim/survey_trajectory.h"
 #include "asu_core/status.h"
 #include "asu_fusion/tsdf_volume.h"
 #include "asu_semantic/eval/dataset_export.h"
@@ -21,7 +21,7 @@ namespace asu::semantic {
 
 struct BenchScene {
   sim::Scene scene;
-  std::vector<bench::SurveyPose> poses;  // config.frames poses
+  std::vector<sim::SurveyPose> poses;  // config.frames poses
   sim::RenderConfig render;              // Kinect v1, Gaussian depth noise seeded with the seed
   double target_floor_area_m2 = 0.0;     // 0 for worlds
   double start_moved_m = 0.0;            // how far the survey start was moved into free space
@@ -29,7 +29,7 @@ struct BenchScene {
 };
 
 // The survey of the dataset tool for `config` (frames, step_m, survey_clearance_m) and seed.
-bench::SurveyConfig BenchSurveyConfig(const DatasetExportConfig& config, std::uint32_t seed);
+sim::SurveyConfig BenchSurveyConfig(const DatasetExportConfig& config, std::uint32_t seed);
 
 // Seed's generated house, as ExportSceneSnapshots makes it for `config` (its area range, frames,
 // step and clearance). Errors name the seed.

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "asu_bench/survey_trajectory.h"
+#include "asu_sim/survey_trajectory.h"
 #include "asu_core/status.h"
 #include "asu_fusion/tsdf_volume.h"
 #include "asu_semantic/eval/label_targets.h"
@@ -60,7 +60,7 @@ std::string SnapshotDir(const DatasetExportConfig& config, std::uint32_t seed, i
 // start pose is not in the largest 4-connected free region for the robot's radius plus
 // survey.clearance_m, it moves to the nearest cell of that region (ties: the lower cell index).
 // Returns how far it moved (m), or a negative value when no cell is free.
-double PlaceSurveyStart(const sim::RobotConfig& robot, const bench::SurveyConfig& survey,
+double PlaceSurveyStart(const sim::RobotConfig& robot, const sim::SurveyConfig& survey,
                         sim::Scene* scene);
 
 // One voxel's tsdf.npy code.

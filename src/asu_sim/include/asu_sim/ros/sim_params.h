@@ -8,6 +8,7 @@
 #include <string>
 
 #include "asu_core/status.h"
+#include "asu_sim/house_generator.h"
 #include "asu_sim/simulator.h"
 
 namespace asu::sim {
@@ -16,7 +17,9 @@ struct SimNodeParams {
   SimulatorConfig sim;
   std::string scene_file;          // .yaml scene or Gazebo .world; empty = generate from seed
   int seed = 1;                    // house generator seed
-  double target_floor_area_m2 = 0.0;
+  // Generated houses: HouseConfig fields of the same names (~min_rooms, ~max_rooms,
+  // ~min_floor_area_m2, ~max_floor_area_m2, ~target_floor_area_m2).
+  HouseConfig house;
   std::string class_map;           // class map for .world files; empty = the shipped default
   double real_time_factor = 1.0;   // 0 = as fast as possible
   double odom_rate_hz = 50.0;      // odom, ground truth and tf

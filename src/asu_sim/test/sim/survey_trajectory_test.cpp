@@ -1,24 +1,24 @@
-#include "asu_bench/survey_trajectory.h"
+#include "asu_sim/survey_trajectory.h"
 
 #include <gtest/gtest.h>
 
 #include "asu_sim/house_generator.h"
 #include "asu_sim/navigability.h"
 
-namespace asu::bench {
+namespace asu::sim {
 namespace {
 
-sim::Scene House(std::uint32_t seed) {
+Scene House(std::uint32_t seed) {
   sim::HouseConfig config;
   config.target_floor_area_m2 = 150.0;
-  sim::Scene scene;
+  Scene scene;
   EXPECT_TRUE(sim::GenerateHouse(config, seed, &scene).ok());
   return scene;
 }
 
 TEST(SurveyTrajectory, StaysInFreeSpaceWithFixedSteps) {
-  const sim::Scene scene = House(3);
-  const sim::RobotConfig robot;
+  const Scene scene = House(3);
+  const RobotConfig robot;
   SurveyConfig config;
   std::vector<SurveyPose> poses;
   const Status s = MakeSurveyTrajectory(scene, robot, config, &poses);
@@ -41,13 +41,13 @@ TEST(SurveyTrajectory, StaysInFreeSpaceWithFixedSteps) {
 }
 
 TEST(SurveyTrajectory, SameSeedSamePathOtherSeedDiffers) {
-  const sim::Scene scene = House(4);
+  const Scene scene = House(4);
   SurveyConfig config;
   std::vector<SurveyPose> a, b, c;
-  ASSERT_TRUE(MakeSurveyTrajectory(scene, sim::RobotConfig(), config, &a).ok());
-  ASSERT_TRUE(MakeSurveyTrajectory(scene, sim::RobotConfig(), config, &b).ok());
+  ASSERT_TRUE(MakeSurveyTrajectory(scene, RobotConfig(), config, &a).ok());
+  ASSERT_TRUE(MakeSurveyTrajectory(scene, RobotConfig(), config, &b).ok());
   config.seed = 2;
-  ASSERT_TRUE(MakeSurveyTrajectory(scene, sim::RobotConfig(), config, &c).ok());
+  ASSERT_TRUE(MakeSurveyTrajectory(scene, RobotConfig(), config, &c).ok());
   EXPECT_EQ(a.back().base.x_m, b.back().base.x_m);
   EXPECT_EQ(a.back().base.y_m, b.back().base.y_m);
   EXPECT_NE(a.back().base.x_m + a.back().base.y_m, c.back().base.x_m + c.back().base.y_m);
@@ -57,11 +57,11 @@ TEST(SurveyTrajectory, RejectsBadConfigAndBlockedStart) {
   SurveyConfig config;
   config.num_frames = 0;
   EXPECT_NE(config.validate().message().find("num_frames"), std::string::npos);
-  sim::Scene scene = House(3);
+  Scene scene = House(3);
   scene.start_pose = {1000.0, 1000.0, 0.0};
   std::vector<SurveyPose> poses;
-  EXPECT_FALSE(MakeSurveyTrajectory(scene, sim::RobotConfig(), SurveyConfig(), &poses).ok());
+  EXPECT_FALSE(MakeSurveyTrajectory(scene, RobotConfig(), SurveyConfig(), &poses).ok());
 }
 
 }  // namespace
-}  // namespace asu::bench
+}  // namespace asu::sim

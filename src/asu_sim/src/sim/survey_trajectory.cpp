@@ -1,4 +1,4 @@
-#include "asu_bench/survey_trajectory.h"
+#include "asu_sim/survey_trajectory.h"
 
 #include <cmath>
 #include <deque>
@@ -7,7 +7,7 @@
 #include "asu_sim/navigability.h"
 #include "asu_sim/simulator.h"
 
-namespace asu::bench {
+namespace asu::sim {
 
 Status SurveyConfig::validate() const {
   if (num_frames < 1) return Status::Error("num_frames must be >= 1");
@@ -48,7 +48,7 @@ std::vector<int> SearchFrom(const sim::FreeSpaceGrid& grid, int start) {
 
 }  // namespace
 
-Status MakeSurveyTrajectory(const sim::Scene& scene, const sim::RobotConfig& robot,
+Status MakeSurveyTrajectory(const Scene& scene, const RobotConfig& robot,
                             const SurveyConfig& config, std::vector<SurveyPose>* poses) {
   if (Status s = config.validate(); !s.ok()) return s;
   const sim::FreeSpaceGrid grid =
@@ -113,4 +113,4 @@ Status MakeSurveyTrajectory(const sim::Scene& scene, const sim::RobotConfig& rob
   return Status::Ok();
 }
 
-}  // namespace asu::bench
+}  // namespace asu::sim

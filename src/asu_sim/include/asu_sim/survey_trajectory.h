@@ -11,7 +11,7 @@
 #include "asu_sim/robot_physics.h"
 #include "asu_sim/scene.h"
 
-namespace asu::bench {
+namespace asu::sim {
 
 struct SurveyConfig {
   int num_frames = 300;
@@ -31,7 +31,7 @@ struct SurveyPose {
 };
 
 // Fails when the start pose is not in free space or no waypoint is reachable.
-Status MakeSurveyTrajectory(const sim::Scene& scene, const sim::RobotConfig& robot,
+Status MakeSurveyTrajectory(const Scene& scene, const RobotConfig& robot,
                             const SurveyConfig& config, std::vector<SurveyPose>* poses);
 
-}  // namespace asu::bench
+}  // namespace asu::sim

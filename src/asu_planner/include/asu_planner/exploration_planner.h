@@ -1,0 +1,152 @@
+// The paper's Algorithm 1 as one ROS-free object, shared by the ROS node and asu_bench: it owns
+// the information grid (geometry + semantics), the 2-D safety map, the view scoring field, the
+// NBV selector, the lattice A* and the path follower, and is stepped with the robot's pose and
+// the time. The caller feeds maps as they arrive (setGeometryCell / setSemanticBlock /
+// setObstacleGrid) and sends the returned command to the robot.
+//
+// States: kWaiting (no map yet, or maps stale) -> kInitialScan (the camera turns a full circle
+// in place: the paper's "few random scans") -> kPlanning (VSF update, NBV, A*) -> kMoving
+// (following; replans when the target is reached, when the path becomes untraversable in a new
+// 2-D map, when the target's gain fell below worthless_fraction of its gain at selection, or
+// when the plan is older than max_plan_age_s) -> ... -> kDone (the total remaining information
+// fell below stop_information, or no safe reachable view scores min_view_score) or kStuck (the
+// robot is boxed in: no plan to any candidate after max_failed_plans attempts, or a recovery
+// failed). kRecovering while the follower backs off and turns after getting stuck; the target
+// is blacklisted afterwards.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "asu_core/status.h"
+#include "asu_core/transform.h"
+#include "asu_occupancy/obstacle_map_2d.h"
+#include "asu_planner/info_grid.h"
+#include "asu_planner/lattice_planner.h"
+#include "asu_planner/nbv_selector.h"
+#include "asu_planner/path_follower.h"
+#include "asu_planner/safety_map.h"
+#include "asu_planner/semantic_info.h"
+#include "asu_planner/travel_distance.h"
+#include "asu_planner/view_scoring_field.h"
+
+namespace asu::planner {
+
+// The information the NBV maximises (the paper's ablation, Section 4): combined (alpha I_sem +
+// beta I_geo, the default), occupancy_only (alpha = 0), semantic_only (beta = 0), and classic
+// nearest-frontier exploration.
+enum class Objective { kCombined, kOccupancyOnly, kSemanticOnly, kNearestFrontier };
+const char* ObjectiveName(Objective o);
+bool ObjectiveFromName(const std::string& name, Objective* o);
+
+enum class PlannerState { kWaiting, kInitialScan, kPlanning, kMoving, kRecovering, kDone, kStuck };
+const char* PlannerStateName(PlannerState s);
+
+struct ExplorationConfig {
+  Objective objective = Objective::kCombined;
+  InfoWeights weights;  // alpha, beta (the objective zeroes one of them)
+  VsfConfig vsf;
+  SafetyConfig safety;
+  NbvConfig nbv;
+  LatticeConfig lattice;
+  FollowerConfig follower;
+  double initial_scan_rad = 6.2832;      // camera turn of the initial scan (0 = none)
+  double stop_information = 150.0;       // total remaining information (nats) that ends the run
+  double worthless_fraction = 0.3;       // replan when the target's gain falls below this share
+  double max_plan_age_s = 30.0;          // replan a plan older than this (new maps, new views)
+  double replan_check_period_s = 1.0;    // how often the moving robot re-checks its plan
+  int max_failed_plans = 5;              // consecutive A* failures before kStuck
+  double map_timeout_s = 10.0;           // maps older than this (vs now) are stale: kWaiting
+  Status validate() const;               // names the field
+};
+
+struct StageTimes {
+  double entropy_ms = 0.0;  // information grid updates since the last plan
+  double vsf_ms = 0.0;
+  double nbv_ms = 0.0;      // travel distances + selection
+  double astar_ms = 0.0;
+  double totalMs() const { return vsf_ms + nbv_ms + astar_ms; }  // one replanning
+};
+
+struct PlannerStatusReport {
+  PlannerState state = PlannerState::kWaiting;
+  std::string reason;  // why waiting / done / stuck; empty otherwise
+  double total_information_nats = 0.0;
+  double coverage_fraction = 0.0;
+  StageTimes stages;   // of the last replanning
+  unsigned nbv_targets = 0, nbv_reached = 0, plans_failed = 0, recoveries = 0;
+  VsfUpdateStats vsf;
+};
+
+struct PlannerCommand {
+  double linear_mps = 0.0;
+  double angular_radps = 0.0;
+  double pan_rad = 0.0;     // camera pan target relative to base_link
+  bool new_plan = false;    // a plan was made in this step (publish nbv, path, vsf)
+  bool state_changed = false;
+};
+
+class ExplorationPlanner {
+ public:
+  explicit ExplorationPlanner(const ExplorationConfig& config);  // must validate() (asserted)
+
+  // --- maps ---
+  void setGeometryCell(const CellIndex& c, std::uint16_t known, std::uint16_t occupied,
+                       std::uint16_t frontier, float geometry_info_nats);
+  void setSemanticBlock(const SemanticBlockView& block);
+  void removeSemanticBlock(const BlockIndex& index);
+  void clearSemantic();
+  void setObstacleGrid(occupancy::ObstacleGrid grid, double stamp_s);
+
+  // --- the loop ---
+  // pose: base_link in map; pan_rad: current camera pan; now_s: the same clock as the stamps.
+  PlannerCommand step(const Pose2d& pose, double pan_rad, double now_s);
+
+  // Plans now (field update, NBV, A*), whatever the state, unless finished: what step() does
+  // when a replanning is due. For benchmarks that time one replanning at chosen moments.
+  PlannerCommand replanNow(const Pose2d& pose, double pan_rad, double now_s);
+
+  const PlannerStatusReport& status() const { return status_; }
+  PlannerState state() const { return status_.state; }
+  bool finished() const {
+    return status_.state == PlannerState::kDone || status_.state == PlannerState::kStuck;
+  }
+  const std::optional<ViewCandidate>& target() const { return target_; }
+  const LatticePlan& plan() const { return follower_.plan(); }
+  const ViewScoringField& field() const { return field_; }
+  const TravelDistanceMap& travel() const { return travel_; }
+  const InfoGrid& info() const { return info_; }
+  const SafetyMap& safety() const { return safety_; }
+  const NbvSelector& selector() const { return selector_; }
+  const ExplorationConfig& config() const { return config_; }
+  double fieldScoreMax() const { return score_max_; }
+
+ private:
+  void setState(PlannerState s, const std::string& reason, PlannerCommand* cmd);
+  void replan(const Pose2d& pose, double pan_rad, double now_s, PlannerCommand* cmd);
+  bool planStillGood(const Pose2d& pose, double now_s);
+  void updateTotals();
+
+  ExplorationConfig config_;
+  InfoGrid info_;
+  SemanticInfoLayer semantic_;
+  SafetyMap safety_;
+  bool safety_changed_ = false;
+  ViewScoringField field_;
+  NbvSelector selector_;
+  LatticePlanner lattice_;
+  PathFollower follower_;
+  TravelDistanceMap travel_;
+  PlannerStatusReport status_;
+  std::optional<ViewCandidate> target_;
+  double score_max_ = 0.0;
+  double grid_stamp_s_ = -1.0;
+  double entropy_ms_since_plan_ = 0.0;
+  double scan_start_s_ = 0.0, scan_start_pan_ = 0.0;
+  double plan_time_s_ = 0.0, last_check_s_ = 0.0;
+  int failed_plans_ = 0;
+};
+
+}  // namespace asu::planner

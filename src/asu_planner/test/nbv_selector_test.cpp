@@ -1,0 +1,196 @@
+#include "asu_planner/nbv_selector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace asu::planner {
+namespace {
+
+// An open, fully known floor over [x0, x1) x [y0, y1) (5 cm cells), free everywhere.
+SafetyMap OpenFloor(double x0, double y0, double x1, double y1) {
+  occupancy::ObstacleGrid g;
+  g.geometry.resolution_m = 0.05;
+  g.geometry.min_ix = static_cast<int>(std::floor(x0 / 0.05));
+  g.geometry.min_iy = static_cast<int>(std::floor(y0 / 0.05));
+  g.geometry.width = static_cast<int>(std::lround((x1 - x0) / 0.05));
+  g.geometry.height = static_cast<int>(std::lround((y1 - y0) / 0.05));
+  g.cells.assign(static_cast<std::size_t>(g.geometry.width) * g.geometry.height,
+                 occupancy::kCellFree);
+  return SafetyMap(g, SafetyConfig());
+}
+
+// A strip along x in [-1, 9) with the robot at (0.2, 0.2). Two identical "objects" (one cell
+// worth 10 nats, semantics only) 4 m apart, at 2 m and 6 m from the robot; with a 1.5 m camera
+// range no view sees both, so the views around each have the same gains (the field is
+// translation invariant by whole cells).
+struct Strip {
+  VsfConfig vsf;
+  InfoGrid info;
+  SafetyMap safety = OpenFloor(-1.0, -1.0, 9.0, 1.4);
+  Eigen::Vector2d robot{0.2, 0.2};
+  explicit Strip(MovementForm form) {
+    vsf.weights.beta = 0.0;
+    vsf.max_range_m = 1.5;
+    vsf.movement = form;
+    info.setSemantic(CellIndex(11, 1, 5), 10.f);  // (2.3, 0.3, 1.1): 2.1 m ahead
+    info.setSemantic(CellIndex(31, 1, 5), 10.f);  // (6.3, 0.3, 1.1): 6.1 m ahead
+  }
+  ViewScoringField field() const {
+    ViewScoringField f(vsf);
+    f.recomputeAll(info, safety);
+    return f;
+  }
+  TravelDistanceMap travel() const { return TravelDistanceMap(safety, robot, 0.2); }
+};
+
+TEST(NbvSelector, MovementFormDecidesBetweenEqualGainsNearAndFar) {
+  NbvConfig config;
+  config.min_view_score = 0.01;
+  // The two views straight before the objects: the same gain, 2 m and 6 m of travel.
+  {
+    Strip s(MovementForm::kMultiply);
+    const ViewScoringField f = s.field();
+    const PositionIndex near{3, 0}, far{13, 0};  // centres (1.4, 0.2) and (5.4, 0.2)
+    ASSERT_GT(f.gain(near, 0), 0.0);
+    EXPECT_EQ(f.gain(near, 0), f.gain(far, 0));
+    EXPECT_GT(f.score(f.gain(near, 0), 1.2), f.score(f.gain(far, 0), 5.2));
+  }
+  for (MovementForm form : {MovementForm::kMultiply, MovementForm::kDivide}) {
+    Strip s(form);
+    const ViewScoringField field = s.field();
+    const NbvResult r = NbvSelector(config).select(field, s.travel(), s.robot);
+    ASSERT_TRUE(r.best) << r.reason;
+    EXPECT_NEAR(r.best->gain, 10.0, 1e-6);  // one object in view
+    EXPECT_TRUE(r.reason.empty());
+    if (form == MovementForm::kMultiply) {
+      EXPECT_LT(r.best->x_m, 4.0);  // the near object
+      EXPECT_LT(r.best->travel_distance_m, 2.5);
+    } else {
+      EXPECT_GT(r.best->x_m, 4.0);  // the far one: the printed eq. 7 rewards distance
+      EXPECT_GT(r.best->travel_distance_m, 5.0);
+    }
+    EXPECT_EQ(r.views_considered, field.positions().size() * 36);
+    EXPECT_EQ(r.views_unreachable + r.views_blacklisted, 0u);
+  }
+}
+
+TEST(NbvSelector, BestViewIsTheArgmaxWithDeterministicTies) {
+  Strip s(MovementForm::kMultiply);
+  const ViewScoringField field = s.field();
+  const TravelDistanceMap travel = s.travel();
+  NbvConfig config;
+  config.min_view_score = 0.01;
+  const NbvResult r = NbvSelector(config).select(field, travel, s.robot);
+  ASSERT_TRUE(r.best);
+  for (const PositionIndex& p : field.positions()) {
+    const Eigen::Vector2d c = field.centerOf(p);
+    const double d = travel.distanceM(c.x(), c.y());
+    for (int b = 0; b < 36; ++b) EXPECT_LE(field.score(field.gain(p, b), d), r.best->score);
+  }
+  // A second run gives the same view.
+  const NbvResult again = NbvSelector(config).select(field, travel, s.robot);
+  ASSERT_TRUE(again.best);
+  EXPECT_TRUE(again.best->position == r.best->position);
+  EXPECT_EQ(again.best->bin, r.best->bin);
+  EXPECT_NEAR(r.best->azimuth_rad, field.azimuthOfBin(r.best->bin), 1e-12);
+}
+
+TEST(NbvSelector, BlacklistRemovesNearbyViews) {
+  Strip s(MovementForm::kMultiply);
+  const ViewScoringField field = s.field();
+  const TravelDistanceMap travel = s.travel();
+  NbvConfig config;
+  config.min_view_score = 0.01;
+  config.blacklist_radius_m = 3.0;  // covers every view of one object
+  NbvSelector selector(config);
+  const NbvResult first = selector.select(field, travel, s.robot);
+  ASSERT_TRUE(first.best);
+  const Eigen::Vector2d target(first.best->x_m, first.best->y_m);
+  selector.blacklist(target);
+  const NbvResult second = selector.select(field, travel, s.robot);
+  ASSERT_TRUE(second.best) << second.reason;
+  EXPECT_GT((Eigen::Vector2d(second.best->x_m, second.best->y_m) - target).norm(), 3.0);
+  EXPECT_GT(second.best->x_m, 4.0);  // the far object is all that is left
+  EXPECT_GT(second.views_blacklisted, 0u);
+  // Both objects blacklisted: what remains sees nothing.
+  selector.blacklist(Eigen::Vector2d(second.best->x_m, second.best->y_m));
+  const NbvResult none = selector.select(field, travel, s.robot);
+  EXPECT_FALSE(none.best);
+  EXPECT_NE(none.reason.find("min_view_score"), std::string::npos) << none.reason;
+  selector.clearBlacklist();
+  EXPECT_TRUE(selector.select(field, travel, s.robot).best);
+}
+
+TEST(NbvSelector, NearestFrontierPicksTheNearestFrontierView) {
+  Strip s(MovementForm::kMultiply);
+  s.info.setGeometry(CellIndex(16, 1, 5), 20, 0, 6, 0.f);  // 6 frontier voxels at x = 3.3 m
+  s.info.setGeometry(CellIndex(36, 1, 5), 20, 0, 9, 0.f);  // 9 at x = 7.3 m
+  const ViewScoringField field = s.field();
+  const TravelDistanceMap travel = s.travel();
+  NbvConfig config;
+  config.strategy = NbvStrategy::kNearestFrontier;
+  config.min_frontier_voxels = 5.0;
+  const NbvResult r = NbvSelector(config).select(field, travel, s.robot);
+  ASSERT_TRUE(r.best) << r.reason;
+  // No position with V >= 5 in some bin is nearer; the chosen bin has the position's most V.
+  double max_v = 0.0;
+  for (int b = 0; b < 36; ++b)
+    max_v = std::max(max_v, field.frontierVisibility(r.best->position, b));
+  EXPECT_EQ(field.frontierVisibility(r.best->position, r.best->bin), max_v);
+  EXPECT_GE(max_v, 5.0);
+  for (const PositionIndex& p : field.positions()) {
+    const Eigen::Vector2d c = field.centerOf(p);
+    for (int b = 0; b < 36; ++b) {
+      if (field.frontierVisibility(p, b) >= 5.0) {
+        EXPECT_GE(travel.distanceM(c.x(), c.y()), r.best->travel_distance_m);
+      }
+    }
+  }
+  EXPECT_LT(r.best->x_m, 5.0);  // the near frontier
+  config.min_frontier_voxels = 20.0;
+  const NbvResult none = NbvSelector(config).select(field, travel, s.robot);
+  EXPECT_FALSE(none.best);
+  EXPECT_NE(none.reason.find("min_frontier_voxels"), std::string::npos) << none.reason;
+  EXPECT_NE(none.reason.find("best 9"), std::string::npos) << none.reason;
+}
+
+TEST(NbvSelector, ReasonsWhenThereIsNoView) {
+  Strip s(MovementForm::kMultiply);
+  NbvSelector selector{NbvConfig()};
+  const NbvResult empty = selector.select(ViewScoringField(s.vsf), s.travel(), s.robot);
+  EXPECT_FALSE(empty.best);
+  EXPECT_EQ(empty.reason, "no safe view");
+  const ViewScoringField field = s.field();
+  const NbvResult unreachable = selector.select(field, TravelDistanceMap(), s.robot);
+  EXPECT_FALSE(unreachable.best);
+  EXPECT_EQ(unreachable.reason, "no reachable view");
+  EXPECT_EQ(unreachable.views_unreachable, field.positions().size() * 36);
+  // Default min_view_score 1 with views worth 10 * L: reachable and good.
+  EXPECT_TRUE(selector.select(field, s.travel(), s.robot).best);
+  NbvConfig picky;
+  picky.min_view_score = 100.0;
+  const NbvResult low = NbvSelector(picky).select(field, s.travel(), s.robot);
+  EXPECT_FALSE(low.best);
+  EXPECT_NE(low.reason.find("no view with score >= min_view_score 100 (best "), std::string::npos)
+      << low.reason;
+  NbvConfig far_only;
+  far_only.min_goal_distance_m = 100.0;
+  const NbvResult close = NbvSelector(far_only).select(field, s.travel(), s.robot);
+  EXPECT_FALSE(close.best);
+  EXPECT_NE(close.reason.find("min_goal_distance_m"), std::string::npos) << close.reason;
+}
+
+TEST(NbvConfig, ValidateNamesTheField) {
+  EXPECT_TRUE(NbvConfig().validate().ok());
+  NbvConfig c;
+  c.blacklist_radius_m = -1.0;
+  EXPECT_NE(c.validate().message().find("blacklist_radius_m"), std::string::npos);
+  c = NbvConfig();
+  c.min_view_score = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(c.validate().message().find("min_view_score"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace asu::planner
