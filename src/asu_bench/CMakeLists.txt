@@ -32,7 +32,9 @@ add_executable(asu_mapping_bench tools/mapping_bench.cpp)
 target_link_libraries(asu_mapping_bench asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 add_executable(asu_planner_bench tools/planner_bench.cpp)
 target_link_libraries(asu_planner_bench asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
-install(TARGETS asu_bench asu_mapping_bench asu_planner_bench
+add_executable(asu_exploration_run tools/exploration_run.cpp)
+target_link_libraries(asu_exploration_run asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
+install(TARGETS asu_bench asu_mapping_bench asu_planner_bench asu_exploration_run
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

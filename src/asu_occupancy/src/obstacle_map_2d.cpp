@@ -50,6 +50,7 @@ ObstacleColumns::ObstacleColumns(const OccupancyConfig& config) {
   const double s = config.voxel_size_m;
   min_key_z_ = static_cast<int>(std::ceil(config.obstacle_min_z_m / s - 0.5)) + kKeyOffset;
   max_key_z_ = static_cast<int>(std::floor(config.obstacle_max_z_m / s - 0.5)) + kKeyOffset;
+  free_max_key_z_ = static_cast<int>(std::floor(config.obstacle_free_max_z_m / s - 0.5)) + kKeyOffset;
 }
 
 ObstacleColumns::Counts* ObstacleColumns::countsAt(int ix, int iy) {
@@ -88,10 +89,12 @@ void ObstacleColumns::onClassChange(const octomap::OcTreeKey& key, VoxelClass be
   if (!inBand(key) || before == after) return;
   Counts* c =
       countsAt(static_cast<int>(key[0]) - kKeyOffset, static_cast<int>(key[1]) - kKeyOffset);
+  // Free voxels count only low in the band (obstacle_free_max_z_m).
+  const bool low = key[2] <= free_max_key_z_;
   if (before == VoxelClass::kOccupied) --c->occupied;
-  if (before == VoxelClass::kFree) --c->free;
+  if (before == VoxelClass::kFree && low) --c->free;
   if (after == VoxelClass::kOccupied) ++c->occupied;
-  if (after == VoxelClass::kFree) ++c->free;
+  if (after == VoxelClass::kFree && low) ++c->free;
 }
 
 std::int8_t ObstacleColumns::cell(int ix, int iy) const {

@@ -51,6 +51,9 @@ Status OccupancyConfig::validate() const {
     return Status::Error("obstacle_min_z_m must be below obstacle_max_z_m (both finite)");
   }
   // A band thinner than a voxel could hold no voxel centre.
+  if (!(obstacle_free_max_z_m >= obstacle_min_z_m && obstacle_free_max_z_m <= obstacle_max_z_m)) {
+    return Status::Error("obstacle_free_max_z_m must lie in [obstacle_min_z_m, obstacle_max_z_m]");
+  }
   if (obstacle_max_z_m - obstacle_min_z_m < voxel_size_m) {
     return Status::Error("obstacle_max_z_m - obstacle_min_z_m must be at least voxel_size_m");
   }

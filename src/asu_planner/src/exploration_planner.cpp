@@ -113,6 +113,9 @@ Status ExplorationConfig::validate() const {
   }
   if (max_failed_plans < 1) return Bad("max_failed_plans", "must be >= 1");
   if (!(map_timeout_s > 0.0)) return Bad("map_timeout_s", "must be > 0");
+  if (!(start_free_radius_m >= 0.0 && start_free_radius_m <= 5.0)) {
+    return Bad("start_free_radius_m", "must be in [0, 5] m");
+  }
   return Status::Ok();
 }
 
@@ -149,9 +152,30 @@ void ExplorationPlanner::removeSemanticBlock(const BlockIndex& index) {
 void ExplorationPlanner::clearSemantic() { semantic_.clear(); }
 
 void ExplorationPlanner::setObstacleGrid(occupancy::ObstacleGrid grid, double stamp_s) {
+  pending_grid_ = std::move(grid);
+  grid_pending_ = true;
+  grid_stamp_s_ = stamp_s;
+}
+
+void ExplorationPlanner::rebuildSafety() {
+  occupancy::ObstacleGrid grid = std::move(pending_grid_);
+  grid_pending_ = false;
+  const double r = config_.start_free_radius_m;
+  if (start_xy_m_ && r > 0.0) {
+    const occupancy::GridGeometry& g = grid.geometry;
+    const double s = g.resolution_m;
+    for (int y = 0; y < g.height; ++y) {
+      for (int x = 0; x < g.width; ++x) {
+        const double cx = g.originXM() + (x + 0.5) * s, cy = g.originYM() + (y + 0.5) * s;
+        std::int8_t& c = grid.cells[static_cast<std::size_t>(y) * g.width + x];
+        if (c == occupancy::kCellUnknown && (Eigen::Vector2d(cx, cy) - *start_xy_m_).norm() <= r) {
+          c = occupancy::kCellFree;
+        }
+      }
+    }
+  }
   safety_ = SafetyMap(std::move(grid), config_.safety);
   safety_changed_ = true;
-  grid_stamp_s_ = stamp_s;
 }
 
 void ExplorationPlanner::setState(PlannerState s, const std::string& reason,
@@ -179,6 +203,8 @@ PlannerCommand ExplorationPlanner::step(const Pose2d& pose, double pan_rad, doub
   PlannerCommand cmd;
   cmd.pan_rad = pan_rad;
   if (finished()) return cmd;
+  if (!start_xy_m_) start_xy_m_ = Eigen::Vector2d(pose.x_m, pose.y_m);
+  if (grid_pending_) rebuildSafety();
   // No map yet, or stale maps: wait (with the robot at rest).
   if (safety_.empty() || info_.cells().empty()) {
     setState(PlannerState::kWaiting, safety_.empty() ? "no obstacle map yet" : "no occupancy information yet", &cmd);
@@ -218,6 +244,7 @@ PlannerCommand ExplorationPlanner::step(const Pose2d& pose, double pan_rad, doub
     switch (f.state) {
       case FollowState::kReached:
         ++status_.nbv_reached;
+        if (target_) selector_.excludeView(target_->position, target_->bin);
         setState(PlannerState::kPlanning, "", &cmd);
         break;
       case FollowState::kStuck:
@@ -248,6 +275,8 @@ PlannerCommand ExplorationPlanner::step(const Pose2d& pose, double pan_rad, doub
 PlannerCommand ExplorationPlanner::replanNow(const Pose2d& pose, double pan_rad, double now_s) {
   PlannerCommand cmd;
   cmd.pan_rad = pan_rad;
+  if (!start_xy_m_) start_xy_m_ = Eigen::Vector2d(pose.x_m, pose.y_m);
+  if (grid_pending_) rebuildSafety();
   if (finished() || safety_.empty() || info_.cells().empty()) return cmd;
   setState(PlannerState::kPlanning, "", &cmd);
   replan(pose, pan_rad, now_s, &cmd);

@@ -107,7 +107,10 @@ double InfoGrid::information(const CellIndex& c, const InfoWeights& w) const {
 double InfoGrid::information(const InfoCell* cell, const InfoWeights& w) const {
   const double volume = cellVolumeVoxels();
   if (cell == nullptr) return w.beta * volume * w.unknown_voxel_info_nats;
-  const double unknown = std::max(0.0, volume - cell->known);
+  // Unknown voxels of a partly known cell count only when the cell has frontier voxels (known free
+  // next to unknown): otherwise they lie inside walls and objects, behind their observed surface,
+  // where no view will ever see them (a wall would keep attracting the robot).
+  const double unknown = cell->frontier > 0 ? std::max(0.0, volume - cell->known) : 0.0;
   return w.alpha * cell->semantic_info_nats +
          w.beta * (cell->geometry_info_nats + unknown * w.unknown_voxel_info_nats);
 }

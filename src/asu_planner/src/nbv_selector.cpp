@@ -59,6 +59,17 @@ bool NbvSelector::isBlacklisted(const Eigen::Vector2d& xy_m) const {
   return false;
 }
 
+void NbvSelector::excludeView(const PositionIndex& position, int bin) {
+  if (!isExcluded(position, bin)) excluded_.emplace_back(position, bin);
+}
+
+bool NbvSelector::isExcluded(const PositionIndex& position, int bin) const {
+  for (const auto& [p, b] : excluded_) {
+    if (p == position && b == bin) return true;
+  }
+  return false;
+}
+
 NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanceMap& travel,
                               const Eigen::Vector2d& robot_xy_m) const {
   NbvResult result;
@@ -93,6 +104,7 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
     result.views_considered += bins;
     if (field_strategy) {
       for (int b = 0; b < bins; ++b) {
+        if (!excluded_.empty() && isExcluded(p, b)) continue;
         const double s = field.score(field.gain(p, b), d);
         if (!best || s > best->score || (s == best->score && d < best->travel_distance_m)) {
           best = MakeCandidate(field, p, b, s, d);
@@ -104,6 +116,7 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
     int bin = 0;
     double v = -1.0, s = 0.0;
     for (int b = 0; b < bins; ++b) {
+      if (!excluded_.empty() && isExcluded(p, b)) continue;
       const double vb = field.frontierVisibility(p, b);
       const double sb = field.score(field.gain(p, b), d);
       if (vb > v || (vb == v && sb > s)) bin = b, v = vb, s = sb;
@@ -124,6 +137,10 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
                       " blacklisted, " + std::to_string(too_close) +
                       " nearer than min_goal_distance_m";
     }
+    return result;
+  }
+  if (field_strategy && !best) {
+    result.reason = "every reachable view has been taken already";
     return result;
   }
   if (field_strategy && best->score < config_.min_view_score) {

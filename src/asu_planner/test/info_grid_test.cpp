@@ -27,6 +27,17 @@ TEST(InfoGrid, InformationOfUnknownAndStoredCells) {
   EXPECT_DOUBLE_EQ(grid.information(CellIndex(9, 9, 9), semantic_only), 0.0);
 }
 
+// A partly known cell without frontier voxels: its unknown voxels are enclosed (inside a wall,
+// behind its observed surface) and carry no information.
+TEST(InfoGrid, EnclosedUnknownVoxelsCountNothing) {
+  InfoGrid grid;
+  const InfoWeights w;
+  grid.setGeometry(CellIndex(0, 0, 0), 16, 16, 0, 0.5f);  // a wall face, the rest inside
+  EXPECT_NEAR(grid.information(CellIndex(0, 0, 0), w), 0.3 * 0.5, 1e-7);
+  grid.setGeometry(CellIndex(0, 0, 0), 16, 12, 1, 0.5f);  // a frontier voxel: reachable unknown
+  EXPECT_NEAR(grid.information(CellIndex(0, 0, 0), w), 0.3 * (0.5 + 48 * 0.0512), 1e-6);
+}
+
 TEST(InfoGrid, TotalCountsKnownInformationOnly) {
   InfoGrid grid;
   InfoWeights w;

@@ -156,6 +156,23 @@ TEST(NbvSelector, NearestFrontierPicksTheNearestFrontierView) {
   EXPECT_NE(none.reason.find("best 9"), std::string::npos) << none.reason;
 }
 
+TEST(NbvSelector, ExcludedViewsAreNotChosenAgain) {
+  Strip s(MovementForm::kMultiply);
+  const ViewScoringField f = s.field();
+  NbvConfig config;
+  config.min_view_score = 0.01;
+  NbvSelector selector(config);
+  const NbvResult first = selector.select(f, s.travel(), s.robot);
+  ASSERT_TRUE(first.best);
+  selector.excludeView(first.best->position, first.best->bin);
+  selector.excludeView(first.best->position, first.best->bin);  // once is enough
+  EXPECT_EQ(selector.numExcludedViews(), 1u);
+  const NbvResult second = selector.select(f, s.travel(), s.robot);
+  ASSERT_TRUE(second.best);
+  EXPECT_FALSE(second.best->position == first.best->position && second.best->bin == first.best->bin);
+  EXPECT_LE(second.best->score, first.best->score);
+}
+
 TEST(NbvSelector, ReasonsWhenThereIsNoView) {
   Strip s(MovementForm::kMultiply);
   NbvSelector selector{NbvConfig()};

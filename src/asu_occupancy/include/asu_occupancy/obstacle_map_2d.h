@@ -71,7 +71,7 @@ class ObstacleColumns {
   Counts* countsAt(int ix, int iy);  // grows the grid as needed
   GridGeometry geometry_;
   std::vector<Counts> counts_;
-  int min_key_z_, max_key_z_;
+  int min_key_z_, max_key_z_, free_max_key_z_;
 };
 
 }  // namespace asu::occupancy

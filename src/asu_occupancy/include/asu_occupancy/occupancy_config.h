@@ -39,6 +39,12 @@ struct OccupancyConfig {
   double frontier_max_z_m = 2.0;
   double obstacle_min_z_m = 0.05;  // occupied voxels with centre z in this band are obstacles
   double obstacle_max_z_m = 1.2;
+  // A column is free only when a voxel of the band at or below this height is known free. A
+  // horizontal camera 1 m up cannot see low obstacles (a table leg) within ~1.5 m: a lower value
+  // (0.3) keeps the robot out of space seen only higher up, at the price of much less space it
+  // may plan through. Must lie in [obstacle_min_z_m, obstacle_max_z_m]; the default (the band's
+  // top) is the plain rule.
+  double obstacle_free_max_z_m = 1.2;
   // Edge of the coarse information cells (coarse_info_layer.h) in voxels: 4 -> 0.2 m cells.
   int info_cell_voxels = 4;
 

@@ -32,6 +32,7 @@ Status LoadOccupancyNodeParams(const ros::NodeHandle& nh, OccupancyNodeParams* p
                   ReadParam(nh, "frontier_max_z_m", &m.frontier_max_z_m, &e) &&
                   ReadParam(nh, "obstacle_min_z_m", &m.obstacle_min_z_m, &e) &&
                   ReadParam(nh, "obstacle_max_z_m", &m.obstacle_max_z_m, &e) &&
+                  ReadParam(nh, "obstacle_free_max_z_m", &m.obstacle_free_max_z_m, &e) &&
                   ReadParam(nh, "info_cell_voxels", &m.info_cell_voxels, &e) &&
                   ReadParam(nh, "map_frame", &p->map_frame, &e) &&
                   ReadParam(nh, "map_publish_rate_hz", &p->map_publish_rate_hz, &e) &&

@@ -59,6 +59,11 @@ struct ExplorationConfig {
   double replan_check_period_s = 1.0;    // how often the moving robot re-checks its plan
   int max_failed_plans = 5;              // consecutive A* failures before kStuck
   double map_timeout_s = 10.0;           // maps older than this (vs now) are stale: kWaiting
+  // Unknown 2-D cells within this distance of the robot's first pose count as free: the robot
+  // starts in a clear spot. The camera (1 m up, horizontal) never sees the floor within ~2 m of
+  // itself; with asu_occupancy's obstacle_free_max_z_m low, no column near the start is known
+  // free and the robot could not leave it. 0 (default) = no such assumption.
+  double start_free_radius_m = 0.0;
   Status validate() const;               // names the field
 };
 
@@ -98,6 +103,7 @@ class ExplorationPlanner {
   void setSemanticBlock(const SemanticBlockView& block);
   void removeSemanticBlock(const BlockIndex& index);
   void clearSemantic();
+  // The 2-D map; the safety map is rebuilt from it at the next step().
   void setObstacleGrid(occupancy::ObstacleGrid grid, double stamp_s);
 
   // --- the loop ---
@@ -132,8 +138,12 @@ class ExplorationPlanner {
   ExplorationConfig config_;
   InfoGrid info_;
   SemanticInfoLayer semantic_;
+  void rebuildSafety();
   SafetyMap safety_;
+  occupancy::ObstacleGrid pending_grid_;
+  bool grid_pending_ = false;
   bool safety_changed_ = false;
+  std::optional<Eigen::Vector2d> start_xy_m_;
   ViewScoringField field_;
   NbvSelector selector_;
   LatticePlanner lattice_;

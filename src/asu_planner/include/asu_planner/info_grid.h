@@ -6,7 +6,9 @@
 //   - semantics (from SemanticInfoLayer): the summed semantic information of its surface voxels
 //     (eq. 6).
 // A cell's information is I(c) = alpha * I_semantic(c) + beta * (I_geometry(c) + unknown(c) *
-// I_unknown), with I_unknown the expected gain of one observation of an unknown voxel. The grid
+// I_unknown), with I_unknown the expected gain of one observation of an unknown voxel; unknown(c)
+// counts the cell's unknown voxels when it has no known voxel or has frontier voxels (otherwise
+// they are enclosed: inside walls and objects, behind their observed surface). The grid
 // records which cells changed since the last takeChanged() (the VSF's incremental update).
 #pragma once
 

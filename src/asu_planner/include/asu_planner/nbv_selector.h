@@ -50,14 +50,21 @@ class NbvSelector {
   NbvResult select(const ViewScoringField& field, const TravelDistanceMap& travel,
                    const Eigen::Vector2d& robot_xy_m) const;
   void blacklist(const Eigen::Vector2d& xy_m);
+  // Excludes one view (position and bin) from later selections: a view the robot has reached
+  // was taken; choosing it again would repeat the same observation (and could loop forever
+  // where the model of what a view sees is more optimistic than the camera).
+  void excludeView(const PositionIndex& position, int bin);
+  std::size_t numExcludedViews() const { return excluded_.size(); }
   void clearBlacklist() { blacklist_.clear(); }
   const std::vector<Eigen::Vector2d>& blacklisted() const { return blacklist_; }
   const NbvConfig& config() const { return config_; }
 
  private:
   bool isBlacklisted(const Eigen::Vector2d& xy_m) const;
+  bool isExcluded(const PositionIndex& position, int bin) const;
   NbvConfig config_;
   std::vector<Eigen::Vector2d> blacklist_;
+  std::vector<std::pair<PositionIndex, int>> excluded_;
 };
 
 }  // namespace asu::planner

@@ -75,6 +75,7 @@ Status LoadPlannerNodeParams(const ros::NodeHandle& nh, PlannerNodeParams* p) {
       ReadParam(nh, "replan_check_period_s", &c.replan_check_period_s, &e) &&
       ReadParam(nh, "max_failed_plans", &c.max_failed_plans, &e) &&
       ReadParam(nh, "map_timeout_s", &c.map_timeout_s, &e) &&
+      ReadParam(nh, "start_free_radius_m", &c.start_free_radius_m, &e) &&
       ReadParam(nh, "control_rate_hz", &p->control_rate_hz, &e) &&
       ReadParam(nh, "tf_timeout_s", &p->tf_timeout_s, &e) &&
       ReadParam(nh, "vsf_publish_min_period_s", &p->vsf_publish_min_period_s, &e) &&

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "asu_core/status.h"
 #include "asu_sim/scene.h"
 
 namespace asu::sim {
@@ -59,5 +60,13 @@ struct FreeComponents {
   std::vector<int> size;
 };
 FreeComponents LabelFreeComponents(const FreeSpaceGrid& grid);
+
+// Moves the scene's start pose (keeping its yaw) to the free spot nearest to it where nothing
+// that blocks the robot comes within clearance_m of the robot's centre, in the same free
+// component (robot_radius_m) as the original start: a robot placed "in the open", as an
+// operator would, where a horizontal camera that cannot see the floor near itself starts
+// safely. Fails (the scene unchanged) when no such spot exists.
+Status PlaceStartInTheOpen(double clearance_m, double robot_radius_m, double robot_height_m,
+                           Scene* scene);
 
 }  // namespace asu::sim

@@ -1,6 +1,7 @@
 // rosrun asu_sim asu_sim_node: the simulator (see README.md for topics and parameters).
 #include <ros/ros.h>
 
+#include "asu_sim/navigability.h"
 #include "asu_sim/ros/sim_params.h"
 #include "asu_sim/ros/sim_server.h"
 #include "asu_sim/scene_source.h"
@@ -25,6 +26,17 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const std::string& line : report) ROS_INFO("asu_sim: %s", line.c_str());
+  if (params.start_clearance_m > 0.0) {
+    const auto& robot = params.sim.robot;
+    if (asu::Status s = asu::sim::PlaceStartInTheOpen(params.start_clearance_m, robot.body_radius_m,
+                                                      robot.camera_height_m, &scene);
+        !s.ok()) {
+      ROS_FATAL("asu_sim: parameter ~start_clearance_m: %s", s.message().c_str());
+      return 1;
+    }
+    ROS_INFO("asu_sim: start pose moved into the open (%.2f m clearance): (%.2f, %.2f)",
+             params.start_clearance_m, scene.start_pose.x_m, scene.start_pose.y_m);
+  }
   asu::sim::SimServer server(nh, nh_private, params,
                              std::make_unique<asu::sim::Simulator>(std::move(scene), params.sim));
   server.spin();

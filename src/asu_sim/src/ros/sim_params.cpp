@@ -18,6 +18,7 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   const bool ok =
       ReadParam(nh, "scene_file", &p->scene_file, &e) && ReadParam(nh, "seed", &p->seed, &e) &&
       ReadParam(nh, "target_floor_area_m2", &p->house.target_floor_area_m2, &e) &&
+      ReadParam(nh, "start_clearance_m", &p->start_clearance_m, &e) &&
       ReadParam(nh, "min_rooms", &p->house.min_rooms, &e) &&
       ReadParam(nh, "max_rooms", &p->house.max_rooms, &e) &&
       ReadParam(nh, "min_floor_area_m2", &p->house.min_floor_area_m2, &e) &&
@@ -65,6 +66,10 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   }
   if (!(p->clock_step_s >= robot.physics_step_s && p->clock_step_s <= 0.1)) {
     return Status::Error("parameter ~clock_step_s must be in [physics_step_s, 0.1]");
+  }
+  if (!(p->start_clearance_m == 0.0 ||
+        (p->start_clearance_m >= p->sim.robot.body_radius_m && p->start_clearance_m <= 5.0))) {
+    return Status::Error("parameter ~start_clearance_m must be 0 or in [body_radius_m, 5] m");
   }
   if (!(p->house.target_floor_area_m2 >= 0.0)) return Status::Error("parameter ~target_floor_area_m2 must be >= 0");
   if (Status s = p->house.validate(); !s.ok()) return Status::Error("parameter: " + s.message());

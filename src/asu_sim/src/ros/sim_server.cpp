@@ -11,6 +11,7 @@
 #include "asu_core/timing.h"
 #include "asu_ros_common/ros/conversions.h"
 #include "asu_sim/ground_truth.h"
+#include "asu_sim/navigability.h"
 #include "asu_sim/ros/sim_msg_conversions.h"
 #include "asu_sim/scene_source.h"
 
@@ -225,6 +226,15 @@ bool SimServer::onLoadScene(asu_msgs::LoadScene::Request& req, asu_msgs::LoadSce
     res.message = "scene not loaded, the current scene stays: " + s.message();
     ROS_ERROR("%s", res.message.c_str());
     return true;
+  }
+  if (params_.start_clearance_m > 0.0) {
+    const RobotConfig& robot = params_.sim.robot;
+    if (Status p = PlaceStartInTheOpen(params_.start_clearance_m, robot.body_radius_m,
+                                       robot.camera_height_m, &scene);
+        !p.ok()) {
+      ROS_WARN("asu_sim: ~start_clearance_m: %s; the scene's own start pose is kept",
+               p.message().c_str());
+    }
   }
   sim_->setScene(std::move(scene));
   res.message.clear();

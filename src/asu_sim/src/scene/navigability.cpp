@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace asu::sim {
 
@@ -293,6 +294,41 @@ std::vector<int> UnreachableRooms(const Scene& scene, const FreeSpaceGrid& grid)
     if (!reached) unreachable.push_back(r);
   }
   return unreachable;
+}
+
+Status PlaceStartInTheOpen(double clearance_m, double robot_radius_m, double robot_height_m,
+                           Scene* scene) {
+  if (!(clearance_m >= robot_radius_m) || !std::isfinite(clearance_m)) {
+    return Status::Error("start clearance must be finite and >= the robot radius");
+  }
+  const Eigen::Vector2d start(scene->start_pose.x_m, scene->start_pose.y_m);
+  const FreeSpaceGrid nav = BuildFreeSpaceGrid(*scene, robot_radius_m, robot_height_m);
+  const FreeComponents components = LabelFreeComponents(nav);
+  int sx = 0, sy = 0;
+  if (!nav.cellOf(start, &sx, &sy) || components.label[sy * nav.width + sx] < 0) {
+    return Status::Error("the start pose is not in free space");
+  }
+  const int component = components.label[sy * nav.width + sx];
+  const FreeSpaceGrid open = BuildFreeSpaceGrid(*scene, clearance_m, robot_height_m);
+  double best_d2 = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d best = start;
+  for (int y = 0; y < open.height; ++y) {
+    for (int x = 0; x < open.width; ++x) {
+      if (!open.free[y * open.width + x]) continue;
+      const Eigen::Vector2d c = open.cellCentre(x, y);
+      int nx = 0, ny = 0;
+      if (!nav.cellOf(c, &nx, &ny) || components.label[ny * nav.width + nx] != component) continue;
+      const double d2 = (c - start).squaredNorm();
+      if (d2 < best_d2) best_d2 = d2, best = c;  // scan order breaks ties
+    }
+  }
+  if (!std::isfinite(best_d2)) {
+    return Status::Error("no spot with " + std::to_string(clearance_m) +
+                         " m of clearance around the robot's centre");
+  }
+  scene->start_pose.x_m = best.x();
+  scene->start_pose.y_m = best.y();
+  return Status::Ok();
 }
 
 }  // namespace asu::sim

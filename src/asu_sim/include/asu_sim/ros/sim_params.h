@@ -20,6 +20,9 @@ struct SimNodeParams {
   // Generated houses: HouseConfig fields of the same names (~min_rooms, ~max_rooms,
   // ~min_floor_area_m2, ~max_floor_area_m2, ~target_floor_area_m2).
   HouseConfig house;
+  // > 0: the start pose moves to the nearest spot with this clearance around the robot's centre
+  // (navigability.h PlaceStartInTheOpen), as an operator would place the robot; 0 = the scene's.
+  double start_clearance_m = 0.0;
   std::string class_map;           // class map for .world files; empty = the shipped default
   double real_time_factor = 1.0;   // 0 = as fast as possible
   double odom_rate_hz = 50.0;      // odom, ground truth and tf

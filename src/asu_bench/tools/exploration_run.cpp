@@ -1,0 +1,187 @@
+// asu_exploration_run: one exploration of one scene by the whole loop in one process (no ROS),
+// with progress lines and the final score against the ground truth.
+//   asu_exploration_run [--seed N] [--scene FILE] [--rooms N] [--min-area M2] [--max-area M2]
+//                       [--area M2] [--max-sim-time S] [--objective NAME] [--path NAME]
+//                       [--camera NAME] [--no-semantic] [--start-clearance M] [--json FILE]
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <map>
+#include <string>
+#include <unordered_set>
+
+#include "asu_bench/exploration_loop.h"
+#include "asu_core/timing.h"
+#include "asu_semantic/semantic_model.h"
+#include "asu_sim/coverage_eval.h"
+#include "asu_sim/ground_truth.h"
+#include "asu_sim/navigability.h"
+#include "asu_sim/scene_source.h"
+
+namespace {
+
+using namespace asu;
+
+sim::CoverageScore Score(const bench::ExplorationLoop& loop, const sim::GroundTruthGrid& gt) {
+  sim::CoverageEvaluator eval(gt, sim::CoverageConfig());
+  if (const semantic::SemanticMap* map = loop.semanticMap()) {
+    for (const auto& [index, block] : map->blocks()) {
+      sim::CoverageEvaluator::BlockLabels labels;
+      for (std::size_t i = 0; i < block.numVoxels(); ++i) labels.emplace_back(block.voxels[i], block.label[i]);
+      (void)eval.setBlock(index, labels);
+    }
+  }
+  return eval.score();
+}
+
+// Observed fraction per ground-truth class (a labelled voxel at or next to the gt voxel).
+void PrintPerClass(const bench::ExplorationLoop& loop, const sim::GroundTruthGrid& gt) {
+  const semantic::SemanticMap* map = loop.semanticMap();
+  if (!map) return;
+  std::unordered_set<VoxelIndex, IndexHash> labelled;
+  for (const auto& [index, block] : map->blocks()) {
+    for (std::uint16_t v : block.voxels) {
+      labelled.insert(index * 8 + VoxelIndex(v % 8, (v / 8) % 8, v / 64));
+    }
+  }
+  std::map<std::string, std::pair<int, int>> per_class;  // observed, total
+  for (const sim::LabeledVoxel& g : gt.voxels) {
+    if (g.class_id == 0) continue;
+    bool seen = false;
+    for (int dz = -1; dz <= 1 && !seen; ++dz)
+      for (int dy = -1; dy <= 1 && !seen; ++dy)
+        for (int dx = -1; dx <= 1 && !seen; ++dx) seen = labelled.count(g.index + VoxelIndex(dx, dy, dz)) > 0;
+    auto& c = per_class[ClassName(g.class_id)];
+    c.first += seen;
+    ++c.second;
+  }
+  for (const auto& [name, c] : per_class) {
+    std::printf("  %-16s %6d / %6d observed (%.2f)\n", name.c_str(), c.first, c.second,
+                static_cast<double>(c.first) / c.second);
+  }
+}
+
+int Usage() {
+  std::cerr << "usage: asu_exploration_run [--seed N] [--scene FILE] [--rooms N] [--min-area M2]"
+               " [--max-area M2] [--area M2] [--max-sim-time S] [--objective NAME] [--path NAME]"
+               " [--camera NAME] [--no-semantic] [--start-clearance M] [--json FILE]\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  sim::SceneRequest request;
+  double max_sim_time_s = 900.0;
+  double start_clearance_m = 1.0;  // as scripts/demo.sh places the robot
+  bool use_semantic = true;
+  std::string json_path;
+  bench::LoopConfig config;
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    if (k == "--no-semantic") {
+      use_semantic = false;
+      continue;
+    }
+    if (i + 1 >= argc) return Usage();
+    const std::string v = argv[++i];
+    try {
+      if (k == "--seed") request.seed = static_cast<std::uint32_t>(std::stoul(v));
+      else if (k == "--scene") request.path = v;
+      else if (k == "--rooms") request.house.min_rooms = request.house.max_rooms = std::stoi(v);
+      else if (k == "--min-area") request.house.min_floor_area_m2 = std::stod(v);
+      else if (k == "--max-area") request.house.max_floor_area_m2 = std::stod(v);
+      else if (k == "--area") request.house.target_floor_area_m2 = std::stod(v);
+      else if (k == "--max-sim-time") max_sim_time_s = std::stod(v);
+      else if (k == "--start-clearance") start_clearance_m = std::stod(v);
+      else if (k == "--json") json_path = v;
+      else if (k == "--objective") {
+        if (!planner::ObjectiveFromName(v, &config.planner.objective)) return Usage();
+      } else if (k == "--path") {
+        if (!planner::PathModeFromName(v, &config.planner.lattice.path_mode)) return Usage();
+      } else if (k == "--camera") {
+        if (!planner::CameraModeFromName(v, &config.planner.lattice.camera_mode)) return Usage();
+      } else {
+        return Usage();
+      }
+    } catch (const std::exception&) {
+      return Usage();
+    }
+  }
+  config.sim.render.noise.seed = request.seed;
+  if (Status s = config.validate(); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  sim::Scene scene;
+  std::vector<std::string> report;
+  if (Status s = sim::LoadSceneFromRequest(request, &scene, &report); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 1;
+  }
+  if (start_clearance_m > 0.0) {
+    if (Status s = sim::PlaceStartInTheOpen(start_clearance_m, config.sim.robot.body_radius_m,
+                                            config.sim.robot.camera_height_m, &scene);
+        !s.ok()) {
+      std::cerr << "--start-clearance: " << s.message() << "\n";
+      return 1;
+    }
+  }
+  const sim::GroundTruthGrid gt = sim::ComputeGroundTruth(scene);
+  std::printf("scene %s: %.1f m2, %zu objects, %zu ground-truth voxels\n", scene.name.c_str(),
+              scene.floor_area_m2, scene.objects.size(), gt.voxels.size());
+  std::shared_ptr<semantic::SemanticModel> model;
+  if (use_semantic) {
+    semantic::SemanticModelConfig mc;
+    mc.path = ASU_BENCH_DEFAULT_MODEL;
+    mc.num_threads = 1;
+    std::unique_ptr<semantic::SemanticModel> m;
+    if (Status s = semantic::SemanticModel::Load(mc, &m); !s.ok()) {
+      std::cerr << s.message() << "\n";
+      return 1;
+    }
+    model = std::move(m);
+  }
+  bench::ExplorationLoop loop(std::move(scene), config, model);
+  Stopwatch wall;
+  double next_print = 0.0;
+  std::uint32_t collisions_seen = 0;
+  while (loop.timeS() < max_sim_time_s && loop.step()) {
+    if (loop.simulator().robot().totalCollisions() != collisions_seen) {
+      collisions_seen = loop.simulator().robot().totalCollisions();
+      const Pose2d p = loop.simulator().robot().pose();
+      std::printf("t=%6.1f s  collision %u at (%.2f, %.2f) yaw %.2f, state %s\n", loop.timeS(),
+                  collisions_seen, p.x_m, p.y_m, p.yaw_rad,
+                  planner::PlannerStateName(loop.planner().state()));
+    }
+    if (loop.timeS() >= next_print) {
+      const auto& st = loop.planner().status();
+      std::printf("t=%6.1f s  %-12s info %9.1f  nbv %u/%u  %.1f m  (wall %.0f s)\n", loop.timeS(),
+                  planner::PlannerStateName(st.state), st.total_information_nats, st.nbv_reached,
+                  st.nbv_targets, loop.distanceM(), wall.elapsedMs() / 1000.0);
+      std::fflush(stdout);
+      next_print += 20.0;
+    }
+  }
+  const auto& st = loop.planner().status();
+  const sim::CoverageScore score = Score(loop, gt);
+  const std::uint32_t collisions = loop.simulator().robot().totalCollisions();
+  std::printf("end t=%.1f s: planner %s (%s); %.1f m; observed %.3f correct %.3f accuracy %.3f; "
+              "objects %u/%u; collisions %u; wall %.0f s\n",
+              loop.timeS(), planner::PlannerStateName(st.state), st.reason.c_str(), loop.distanceM(),
+              score.observedFraction(), score.correctFraction(), score.accuracy(),
+              score.objects_identified, score.objects_total, collisions, wall.elapsedMs() / 1000.0);
+  PrintPerClass(loop, gt);
+  for (const std::string& e : loop.errors()) std::printf("error: %s\n", e.c_str());
+  if (!json_path.empty()) {
+    nlohmann::json j = {{"sim_time_s", loop.timeS()}, {"state", planner::PlannerStateName(st.state)},
+                        {"reason", st.reason}, {"distance_m", loop.distanceM()},
+                        {"observed_fraction", score.observedFraction()},
+                        {"correct_fraction", score.correctFraction()},
+                        {"voxel_accuracy", score.accuracy()}, {"collisions", collisions},
+                        {"nbv_targets", st.nbv_targets}, {"nbv_reached", st.nbv_reached}};
+    std::ofstream(json_path) << j.dump(2) << "\n";
+  }
+  return 0;
+}
