@@ -17,6 +17,7 @@
 #include "asu_sim/coverage_eval.h"
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/navigability.h"
+#include "asu_sim/observable_surface.h"
 #include "asu_sim/scene_source.h"
 
 namespace {
@@ -128,9 +129,14 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  const sim::GroundTruthGrid gt = sim::ComputeGroundTruth(scene);
-  std::printf("scene %s: %.1f m2, %zu objects, %zu ground-truth voxels\n", scene.name.c_str(),
-              scene.floor_area_m2, scene.objects.size(), gt.voxels.size());
+  // Scored against the observable surface, as the referee does (asu_sim/observable_surface.h).
+  sim::ObservableStats observable;
+  const sim::GroundTruthGrid gt =
+      sim::ObservableGroundTruth(scene, sim::ComputeGroundTruth(scene), config.sim.robot,
+                                 config.sim.render, sim::ObservableConfig(), &observable);
+  std::printf("scene %s: %.1f m2, %zu objects, %zu observable ground-truth voxels (%zu not)\n",
+              scene.name.c_str(), scene.floor_area_m2, scene.objects.size(), gt.voxels.size(),
+              observable.unobservable);
   std::shared_ptr<semantic::SemanticModel> model;
   if (use_semantic) {
     semantic::SemanticModelConfig mc;

@@ -20,6 +20,7 @@ Status LoadRefereeParams(const ros::NodeHandle& nh, RefereeParams* p) {
                   ReadParam(nh, "service_timeout_s", &p->service_timeout_s, &e) &&
                   ReadParam(nh, "retry_period_s", &p->retry_period_s, &e) &&
                   ReadParam(nh, "voxel_size_m", &p->voxel_size_m, &e) &&
+                  ReadParam(nh, "observable_only", &p->observable_only, &e) &&
                   ReadParam(nh, "max_odom_step_m", &p->max_odom_step_m, &e) &&
                   ReadParam(nh, "work_dir", &p->work_dir, &e) &&
                   ReadParam(nh, "summary_path", &p->summary_path, &e) &&
@@ -97,6 +98,7 @@ Status FetchGroundTruth(ros::NodeHandle nh, const RefereeParams& params, GroundT
       asu_msgs::SaveGroundTruth srv;
       srv.request.path = path;
       srv.request.voxel_size_m = params.voxel_size_m;
+      srv.request.observable_only = params.observable_only;
       if (!client.call(srv)) {
         error = "call to " + client.getService() + " failed";
       } else if (!srv.response.success) {

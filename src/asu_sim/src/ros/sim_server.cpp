@@ -12,6 +12,7 @@
 #include "asu_ros_common/ros/conversions.h"
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/navigability.h"
+#include "asu_sim/observable_surface.h"
 #include "asu_sim/ros/sim_msg_conversions.h"
 #include "asu_sim/scene_source.h"
 
@@ -251,11 +252,19 @@ bool SimServer::onSaveGroundTruth(asu_msgs::SaveGroundTruth::Request& req,
     res.message = "voxel_size_m must be in [0.005, 1] m";
     return true;
   }
-  const GroundTruthGrid grid = ComputeGroundTruth(sim_->scene(), voxel_size_m);
+  GroundTruthGrid grid = ComputeGroundTruth(sim_->scene(), voxel_size_m);
+  std::string what = "voxels";
+  if (req.observable_only) {
+    ObservableStats stats;
+    grid = ObservableGroundTruth(sim_->scene(), grid, params_.sim.robot, params_.sim.render,
+                                 ObservableConfig(), &stats);
+    what = "observable voxels (" + std::to_string(stats.unobservable) + " unobservable left out, " +
+           std::to_string(stats.poses) + " camera poses)";
+  }
   const Status s = SaveGroundTruthPly(grid, req.path);
   res.success = s.ok();
   res.num_voxels = grid.voxels.size();
-  res.message = s.ok() ? "wrote " + std::to_string(grid.voxels.size()) + " voxels to " + req.path : s.message();
+  res.message = s.ok() ? "wrote " + std::to_string(grid.voxels.size()) + " " + what + " to " + req.path : s.message();
   return true;
 }
 

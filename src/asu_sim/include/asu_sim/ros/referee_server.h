@@ -32,6 +32,9 @@ struct RefereeParams {
   double max_odom_step_m = 1.0;  // larger steps between odometry messages are resets, not driving
   std::string work_dir;          // where the ground-truth PLY goes for a moment; empty = /tmp
   std::string summary_path;      // JSON summary; empty = none
+  // Score against the observable ground truth only (save_ground_truth's observable_only): the
+  // surface the camera sees from some reachable pose; false = every ground-truth voxel.
+  bool observable_only = true;
 };
 
 // Reads and validates the private parameters; the error names the parameter.
