@@ -14,9 +14,9 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 SEED=1
 WORLD=""
-MAX_SIM_TIME=900
+MAX_SIM_TIME=600
 OUT="$ROOT/out/demo"
-AREA=0
+AREA=60
 PLANNER_ARGS=()
 while (($#)); do
   case "$1" in

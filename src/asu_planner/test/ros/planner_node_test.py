@@ -47,7 +47,7 @@ def floor_info():
             m.known.append(64)
             m.occupied.append(16)
             m.frontier.append(0)
-            m.geometry_info_nats.append(0.5)
+            m.geometry_info_nats.append(2.0)  # 900 cells: 540 nats of beta * geometry, above stop_information
     return m
 
 
