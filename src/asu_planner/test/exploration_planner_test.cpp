@@ -1,0 +1,170 @@
+#include "asu_planner/exploration_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace asu::planner {
+namespace {
+
+// A 6 m x 6 m room (walls 10 cm thick), fully known free floor; the information grid knows the
+// floor layer of cells and has frontier voxels along x = 4.5 m: everything above is unknown.
+occupancy::ObstacleGrid Room() {
+  occupancy::ObstacleGrid g;
+  g.geometry.resolution_m = 0.05;
+  g.geometry.width = g.geometry.height = 120;
+  g.cells.assign(120 * 120, occupancy::kCellFree);
+  for (int y = 0; y < 120; ++y) {
+    for (int x = 0; x < 120; ++x) {
+      if (x < 2 || y < 2 || x >= 118 || y >= 118) g.cells[y * 120 + x] = occupancy::kCellOccupied;
+    }
+  }
+  return g;
+}
+
+void FeedRoom(ExplorationPlanner* p, double stamp_s, float geometry_nats = 2.0f) {
+  for (int cy = 0; cy < 30; ++cy) {
+    for (int cx = 0; cx < 30; ++cx) {
+      const std::uint16_t frontier = cx == 22 ? 8 : 0;
+      p->setGeometryCell(CellIndex(cx, cy, 0), 64, 16, frontier, geometry_nats);
+    }
+  }
+  p->setObstacleGrid(Room(), stamp_s);
+}
+
+// Steps the planner with a unicycle robot for duration_s; returns the largest |v| and |w|.
+struct DriveResult {
+  double max_v = 0.0, max_w = 0.0;
+  bool planned = false;
+};
+DriveResult Drive(ExplorationPlanner* p, Pose2d* pose, double* pan, double t0, double duration_s) {
+  DriveResult r;
+  const double dt = 0.1;
+  for (double t = t0; t < t0 + duration_s; t += dt) {
+    if (std::fmod(t, 1.0) < dt) p->setObstacleGrid(Room(), t);  // the occupancy node's rate
+    const PlannerCommand c = p->step(*pose, *pan, t);
+    r.planned |= c.new_plan;
+    r.max_v = std::max(r.max_v, std::abs(c.linear_mps));
+    r.max_w = std::max(r.max_w, std::abs(c.angular_radps));
+    pose->yaw_rad += c.angular_radps * dt;
+    pose->x_m += c.linear_mps * dt * std::cos(pose->yaw_rad);
+    pose->y_m += c.linear_mps * dt * std::sin(pose->yaw_rad);
+    const double dpan = WrapAngle(c.pan_rad - *pan);
+    *pan = WrapAngle(*pan + std::clamp(dpan, -0.698 * dt, 0.698 * dt));
+  }
+  return r;
+}
+
+TEST(ExplorationPlanner, WaitsWithoutMapsThenScansPlansAndMoves) {
+  ExplorationConfig config;
+  config.initial_scan_rad = 1.0;
+  ExplorationPlanner p(config);
+  Pose2d pose{3.0, 3.0, 0.0};
+  double pan = 0.0;
+  p.step(pose, pan, 0.0);
+  EXPECT_EQ(p.state(), PlannerState::kWaiting);
+  EXPECT_EQ(p.status().reason, "no obstacle map yet");
+  FeedRoom(&p, 0.5);
+  p.step(pose, pan, 0.6);
+  EXPECT_EQ(p.state(), PlannerState::kInitialScan);
+  const DriveResult r = Drive(&p, &pose, &pan, 0.7, 20.0);
+  EXPECT_TRUE(r.planned);
+  EXPECT_GE(p.status().nbv_targets, 1u);
+  EXPECT_LE(r.max_v, config.lattice.max_linear_speed_mps + 1e-9);
+  EXPECT_LE(r.max_w, config.follower.max_angular_speed_radps + 1e-9);
+  ASSERT_TRUE(p.target());
+  EXPECT_TRUE(p.field().isSafe(p.target()->position));
+}
+
+TEST(ExplorationPlanner, EveryBaselineRuns) {
+  for (Objective o : {Objective::kCombined, Objective::kOccupancyOnly, Objective::kSemanticOnly,
+                      Objective::kNearestFrontier}) {
+    for (PathMode path : {PathMode::kFieldGuided, PathMode::kDijkstra}) {
+      for (CameraMode camera : {CameraMode::kPan, CameraMode::kFixedForward}) {
+        ExplorationConfig config;
+        config.objective = o;
+        config.lattice.path_mode = path;
+        config.lattice.camera_mode = camera;
+        config.initial_scan_rad = 0.0;
+        ExplorationPlanner p(config);
+        FeedRoom(&p, 0.0);
+        Pose2d pose{3.0, 3.0, 0.0};
+        double pan = 0.0;
+        const DriveResult r = Drive(&p, &pose, &pan, 0.1, 10.0);
+        const std::string what = std::string(ObjectiveName(o)) + "/" + PathModeName(path) + "/" +
+                                 CameraModeName(camera);
+        EXPECT_TRUE(r.planned) << what << ": " << PlannerStateName(p.state()) << " "
+                               << p.status().reason;
+        EXPECT_GE(p.plan().poses.size(), 2u) << what;
+        if (camera == CameraMode::kFixedForward) EXPECT_NEAR(pan, 0.0, 1e-9) << what;
+      }
+    }
+  }
+}
+
+TEST(ExplorationPlanner, StaleMapsStopTheRobotWithAReason) {
+  ExplorationConfig config;
+  config.initial_scan_rad = 0.0;
+  config.map_timeout_s = 2.0;
+  ExplorationPlanner p(config);
+  FeedRoom(&p, 0.0);
+  Pose2d pose{3.0, 3.0, 0.0};
+  p.step(pose, 0.0, 0.1);
+  const PlannerCommand c = p.step(pose, 0.0, 5.0);  // no new obstacle map for 5 s
+  EXPECT_EQ(p.state(), PlannerState::kWaiting);
+  EXPECT_NE(p.status().reason.find("stale maps"), std::string::npos) << p.status().reason;
+  EXPECT_EQ(c.linear_mps, 0.0);
+  EXPECT_EQ(c.angular_radps, 0.0);
+}
+
+TEST(ExplorationPlanner, DoneWhenTheRemainingInformationIsBelowTheThreshold) {
+  ExplorationConfig config;
+  config.initial_scan_rad = 0.0;
+  config.stop_information = 150.0;
+  ExplorationPlanner p(config);
+  // 900 cells x 0.3 x 0.1 nats = 27 nats + 30 x 8 frontier voxels: 267 nats; then without frontiers.
+  FeedRoom(&p, 0.0, 0.1f);
+  p.step(Pose2d{3.0, 3.0, 0.0}, 0.0, 0.1);
+  EXPECT_NE(p.state(), PlannerState::kDone);
+  for (int cy = 0; cy < 30; ++cy) p.setGeometryCell(CellIndex(22, cy, 0), 64, 16, 0, 0.1f);
+  p.replanNow(Pose2d{3.0, 3.0, 0.0}, 0.0, 0.2);
+  EXPECT_EQ(p.state(), PlannerState::kDone);
+  EXPECT_NE(p.status().reason.find("below stop_information"), std::string::npos) << p.status().reason;
+  EXPECT_TRUE(p.finished());
+}
+
+TEST(ExplorationPlanner, BoxedInRobotIsStuckOrDoneWithAReasonNeverSpinning) {
+  ExplorationConfig config;
+  config.initial_scan_rad = 0.0;
+  ExplorationPlanner p(config);
+  FeedRoom(&p, 0.0);
+  // A 2-D map where the robot's surroundings are all obstacles except its own cell.
+  occupancy::ObstacleGrid g = Room();
+  for (int y = 40; y < 80; ++y) {
+    for (int x = 40; x < 80; ++x) {
+      const bool ring = std::hypot(x - 60 + 0.5, y - 60 + 0.5) > 3.0;
+      if (ring) g.cells[y * 120 + x] = occupancy::kCellOccupied;
+    }
+  }
+  p.setObstacleGrid(g, 0.0);
+  for (double t = 0.1; t < 5.0 && !p.finished(); t += 0.1) p.step(Pose2d{3.0, 3.0, 0.0}, 0.0, t);
+  EXPECT_TRUE(p.finished()) << PlannerStateName(p.state());
+  EXPECT_FALSE(p.status().reason.empty());
+}
+
+TEST(ExplorationConfig, ValidateNamesTheField) {
+  ExplorationConfig c;
+  EXPECT_TRUE(c.validate().ok());
+  c.worthless_fraction = 1.5;
+  EXPECT_NE(c.validate().message().find("worthless_fraction"), std::string::npos);
+  c = ExplorationConfig();
+  c.lattice.azimuth_bins = 12;
+  EXPECT_NE(c.validate().message().find("azimuth_bins"), std::string::npos);
+  Objective o;
+  EXPECT_TRUE(ObjectiveFromName("nearest_frontier", &o));
+  EXPECT_EQ(o, Objective::kNearestFrontier);
+  EXPECT_FALSE(ObjectiveFromName("curiosity", &o));
+}
+
+}  // namespace
+}  // namespace asu::planner
