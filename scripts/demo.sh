@@ -110,8 +110,8 @@ print("summary (%s):" % s["ended"])
 print("  sim time        %8.1f s" % s["sim_time_s"])
 if r:
     print("  distance        %8.1f m" % r["distance_m"])
-    print("  coverage        %8.1f %% of the ground-truth surface voxels observed" % (100 * r["observed_fraction"]))
-    print("  labelled right  %8.1f %% of them (voxel accuracy %.1f %% of the observed)" % (100 * r["correct_fraction"], 100 * r["voxel_accuracy"]))
+    print("  coverage        %8.1f %% of the observable ground-truth surface voxels observed" % (100 * r["observed_fraction"]))
+    print("  labelled right  %8.1f %% of them correctly (voxel accuracy %.1f %% of the observed)" % (100 * r["correct_fraction"], 100 * r["voxel_accuracy"]))
     print("  objects         %8d of %d identified" % (r["objects_identified"], r["objects_total"]))
     print("  collisions      %8d" % r["collisions"])
 if p:

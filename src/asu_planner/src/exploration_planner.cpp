@@ -112,6 +112,10 @@ Status ExplorationConfig::validate() const {
     return Bad("replan_check_period_s", "must be > 0");
   }
   if (max_failed_plans < 1) return Bad("max_failed_plans", "must be >= 1");
+  if (!(stall_window_s > 0.0) || !std::isfinite(stall_window_s)) {
+    return Bad("stall_window_s", "must be > 0");
+  }
+  if (!(stall_fraction >= 0.0 && stall_fraction < 1.0)) return Bad("stall_fraction", "must be in [0, 1)");
   if (!(map_timeout_s > 0.0)) return Bad("map_timeout_s", "must be > 0");
   if (!(start_free_radius_m >= 0.0 && start_free_radius_m <= 5.0)) {
     return Bad("start_free_radius_m", "must be in [0, 5] m");
@@ -324,6 +328,24 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
     setState(PlannerState::kDone,
              "total remaining information " + std::to_string(status_.total_information_nats) +
                  " nats is below stop_information " + std::to_string(config_.stop_information),
+             cmd);
+    return;
+  }
+  // Stalled: the remaining information hardly fell over the last stall_window_s.
+  information_history_.emplace_back(now_s, status_.total_information_nats);
+  while (information_history_.size() > 1 &&
+         now_s - information_history_[1].first >= config_.stall_window_s) {
+    information_history_.erase(information_history_.begin());
+  }
+  const auto& [then_s, then_nats] = information_history_.front();
+  if (config_.stall_fraction > 0.0 && now_s - then_s >= config_.stall_window_s &&
+      then_nats - status_.total_information_nats < config_.stall_fraction * then_nats) {
+    follower_.clear();
+    status_.stages = t;
+    setState(PlannerState::kDone,
+             "the remaining information (" + std::to_string(status_.total_information_nats) +
+                 " nats) fell by less than " + std::to_string(100.0 * config_.stall_fraction) +
+                 "% in " + std::to_string(now_s - then_s) + " s: what is left is out of reach",
              cmd);
     return;
   }

@@ -133,6 +133,22 @@ TEST(ExplorationPlanner, DoneWhenTheRemainingInformationIsBelowTheThreshold) {
   EXPECT_TRUE(p.finished());
 }
 
+TEST(ExplorationPlanner, DoneWhenTheRemainingInformationStopsFalling) {
+  ExplorationConfig config;
+  config.initial_scan_rad = 0.0;
+  config.stall_window_s = 30.0;
+  config.max_plan_age_s = 5.0;  // replans often; the maps never change here
+  ExplorationPlanner p(config);
+  FeedRoom(&p, 0.0);
+  Pose2d pose{3.0, 3.0, 0.0};
+  double pan = 0.0;
+  Drive(&p, &pose, &pan, 0.1, 25.0);
+  EXPECT_FALSE(p.finished()) << p.status().reason;
+  Drive(&p, &pose, &pan, 25.1, 30.0);
+  EXPECT_EQ(p.state(), PlannerState::kDone);
+  EXPECT_NE(p.status().reason.find("out of reach"), std::string::npos) << p.status().reason;
+}
+
 TEST(ExplorationPlanner, BoxedInRobotIsStuckOrDoneWithAReasonNeverSpinning) {
   ExplorationConfig config;
   config.initial_scan_rad = 0.0;

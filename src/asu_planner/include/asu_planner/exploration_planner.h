@@ -54,6 +54,11 @@ struct ExplorationConfig {
   FollowerConfig follower;
   double initial_scan_rad = 6.2832;      // camera turn of the initial scan (0 = none)
   double stop_information = 150.0;       // total remaining information (nats) that ends the run
+  // The run also ends when the remaining information fell by less than stall_fraction of its
+  // value over the last stall_window_s (the scene is as understood as this robot can make it:
+  // what is left lies where its camera cannot reach). stall_fraction 0 = off.
+  double stall_window_s = 120.0;
+  double stall_fraction = 0.02;
   double worthless_fraction = 0.3;       // replan when the target's gain falls below this share
   double max_plan_age_s = 30.0;          // replan a plan older than this (new maps, new views)
   double replan_check_period_s = 1.0;    // how often the moving robot re-checks its plan
@@ -157,6 +162,7 @@ class ExplorationPlanner {
   double scan_start_s_ = 0.0, scan_start_pan_ = 0.0;
   double plan_time_s_ = 0.0, last_check_s_ = 0.0;
   int failed_plans_ = 0;
+  std::vector<std::pair<double, double>> information_history_;  // (time, total) per replanning
 };
 
 }  // namespace asu::planner

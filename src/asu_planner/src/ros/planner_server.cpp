@@ -227,6 +227,10 @@ void PlannerServer::publishPlan(const ros::Time& stamp) {
   header.stamp = stamp;
   header.frame_id = params_.map_frame;
   if (const auto& t = planner_.target()) {
+    ROS_INFO("asu_planner: next best view (%.2f, %.2f) azimuth %.0f deg: gain %.1f, score %.1f, "
+             "%.1f m away; plan %.1f m, %.1f s",
+             t->x_m, t->y_m, t->azimuth_rad * 180.0 / M_PI, t->gain, t->score,
+             t->travel_distance_m, planner_.plan().length_m, planner_.plan().duration_s);
     geometry_msgs::PoseStamped nbv;
     nbv.header = header;
     ros_conv::ToPoseMsg(*t, &nbv.pose);
