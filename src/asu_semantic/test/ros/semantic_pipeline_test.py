@@ -248,7 +248,7 @@ class SemanticPipelineTest(unittest.TestCase):
         # truth holds no voxels below the floor top, so those points take the class above them.
         rospy.wait_for_service("save_ground_truth", timeout=30.0)
         gt_path = os.path.join(tempfile.mkdtemp(prefix="asu_semantic_rostest_"), "gt.ply")
-        res = rospy.ServiceProxy("save_ground_truth", SaveGroundTruth)(gt_path, 0.05)
+        res = rospy.ServiceProxy("save_ground_truth", SaveGroundTruth)(path=gt_path, voxel_size_m=0.05)
         self.assertTrue(res.success, res.message)
         gt = ground_truth_classes(gt_path)
         gt_floor = 0

@@ -138,10 +138,16 @@ class RefereeTest(unittest.TestCase):
         cls.cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=10)
         rospy.wait_for_service("save_ground_truth", timeout=60.0)
         path = os.path.join(tempfile.mkdtemp(), "gt.ply")
-        res = rospy.ServiceProxy("save_ground_truth", SaveGroundTruth)(path=path, voxel_size_m=0.0)
+        # The referee scores against the observable ground truth (its ~observable_only default).
+        save = rospy.ServiceProxy("save_ground_truth", SaveGroundTruth)
+        res = save(path=path, voxel_size_m=0.0, observable_only=False)
+        assert res.success, res.message
+        cls.all_gt = load_ply(path)
+        res = save(path=path, voxel_size_m=0.0, observable_only=True)
         assert res.success, res.message
         cls.gt = load_ply(path)
         os.remove(path)
+        assert 0 < len(cls.gt) < len(cls.all_gt), (len(cls.gt), len(cls.all_gt))
         # The referee subscribes once it has the ground truth, and scores from then on.
         deadline = time.time() + 60.0
         while not rospy.is_shutdown() and cls.blocks_pub.get_num_connections() == 0:
