@@ -7,9 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <map>
 #include <string>
-#include <unordered_set>
 
 #include "asu_bench/exploration_loop.h"
 #include "asu_core/timing.h"
@@ -34,33 +32,6 @@ sim::CoverageScore Score(const bench::ExplorationLoop& loop, const sim::GroundTr
     }
   }
   return eval.score();
-}
-
-// Observed fraction per ground-truth class (a labelled voxel at or next to the gt voxel).
-void PrintPerClass(const bench::ExplorationLoop& loop, const sim::GroundTruthGrid& gt) {
-  const semantic::SemanticMap* map = loop.semanticMap();
-  if (!map) return;
-  std::unordered_set<VoxelIndex, IndexHash> labelled;
-  for (const auto& [index, block] : map->blocks()) {
-    for (std::uint16_t v : block.voxels) {
-      labelled.insert(index * 8 + VoxelIndex(v % 8, (v / 8) % 8, v / 64));
-    }
-  }
-  std::map<std::string, std::pair<int, int>> per_class;  // observed, total
-  for (const sim::LabeledVoxel& g : gt.voxels) {
-    if (g.class_id == 0) continue;
-    bool seen = false;
-    for (int dz = -1; dz <= 1 && !seen; ++dz)
-      for (int dy = -1; dy <= 1 && !seen; ++dy)
-        for (int dx = -1; dx <= 1 && !seen; ++dx) seen = labelled.count(g.index + VoxelIndex(dx, dy, dz)) > 0;
-    auto& c = per_class[ClassName(g.class_id)];
-    c.first += seen;
-    ++c.second;
-  }
-  for (const auto& [name, c] : per_class) {
-    std::printf("  %-16s %6d / %6d observed (%.2f)\n", name.c_str(), c.first, c.second,
-                static_cast<double>(c.first) / c.second);
-  }
 }
 
 int Usage() {
@@ -180,7 +151,6 @@ int main(int argc, char** argv) {
               loop.timeS(), planner::PlannerStateName(st.state), st.reason.c_str(), loop.distanceM(),
               score.observedFraction(), score.correctFraction(), score.accuracy(),
               score.objects_identified, score.objects_total, collisions, wall.elapsedMs() / 1000.0);
-  PrintPerClass(loop, gt);
   for (const std::string& e : loop.errors()) std::printf("error: %s\n", e.c_str());
   if (!json_path.empty()) {
     nlohmann::json j = {{"sim_time_s", loop.timeS()}, {"state", planner::PlannerStateName(st.state)},

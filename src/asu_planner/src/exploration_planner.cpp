@@ -267,7 +267,7 @@ PlannerCommand ExplorationPlanner::step(const Pose2d& pose, double pan_rad, doub
       default:
         if (now_s - last_check_s_ >= config_.replan_check_period_s) {
           last_check_s_ = now_s;
-          if (!planStillGood(pose, now_s)) setState(PlannerState::kPlanning, "", &cmd);
+          if (!planStillGood(now_s)) setState(PlannerState::kPlanning, "", &cmd);
         }
         if (status_.state == PlannerState::kMoving) return cmd;
     }
@@ -287,7 +287,7 @@ PlannerCommand ExplorationPlanner::replanNow(const Pose2d& pose, double pan_rad,
   return cmd;
 }
 
-bool ExplorationPlanner::planStillGood(const Pose2d& pose, double now_s) {
+bool ExplorationPlanner::planStillGood(double now_s) {
   if (!target_) return false;
   if (now_s - plan_time_s_ > config_.max_plan_age_s) return false;
   if (safety_changed_) {
@@ -305,7 +305,6 @@ bool ExplorationPlanner::planStillGood(const Pose2d& pose, double now_s) {
   safety_changed_ = false;
   entropy_ms_since_plan_ += w.elapsedMs();
   const double gain_now = field_.gain(target_->position, target_->bin);
-  (void)pose;
   return field_.isSafe(target_->position) &&
          gain_now >= config_.worthless_fraction * target_->gain;
 }

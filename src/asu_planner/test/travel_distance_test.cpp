@@ -6,50 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include "block_maps.h"
+
 namespace asu::planner {
 namespace {
 
-constexpr double kRes = 0.05;
-constexpr double kCell = 0.2;
+using test_maps::BlockGrid;
+using test_maps::BlockSafety;
+using test_maps::Centre;
+using test_maps::kCell;
 const double kDiag = std::sqrt(2.0) * kCell;
-
-// A map of 0.2 m blocks (4 x 4 cells of 5 cm), rows given top first: '.' free, '#' occupied,
-// '?' unknown. Block (bx, by) covers [bx 0.2, (bx + 1) 0.2) + the origin block offset.
-occupancy::ObstacleGrid BlockGrid(const std::vector<std::string>& rows_top_first, int min_bx = 0,
-                                  int min_by = 0) {
-  const int bw = static_cast<int>(rows_top_first[0].size());
-  const int bh = static_cast<int>(rows_top_first.size());
-  occupancy::ObstacleGrid grid;
-  grid.geometry.resolution_m = kRes;
-  grid.geometry.min_ix = 4 * min_bx;
-  grid.geometry.min_iy = 4 * min_by;
-  grid.geometry.width = 4 * bw;
-  grid.geometry.height = 4 * bh;
-  grid.cells.resize(static_cast<std::size_t>(16) * bw * bh);
-  for (int y = 0; y < 4 * bh; ++y) {
-    for (int x = 0; x < 4 * bw; ++x) {
-      const char c = rows_top_first[bh - 1 - y / 4][x / 4];
-      grid.cells[static_cast<std::size_t>(y) * 4 * bw + x] =
-          c == '#' ? occupancy::kCellOccupied
-                   : (c == '?' ? occupancy::kCellUnknown : occupancy::kCellFree);
-    }
-  }
-  return grid;
-}
-
-// Small robot, no known radius: a lattice cell is traversable exactly when its block is free
-// (the centre's 5 cm cell is at least 0.1 m from any other block).
-SafetyConfig BlockSafety() {
-  SafetyConfig c;
-  c.robot_radius_m = 0.05;
-  c.path_margin_m = 0.0;
-  c.view_clearance_m = 0.05;
-  c.known_radius_m = 0.0;
-  return c;
-}
-
-// Centre of block (bx, by) in the world.
-Eigen::Vector2d Centre(int bx, int by) { return {(bx + 0.5) * kCell, (by + 0.5) * kCell}; }
 
 const std::vector<std::string> kCorridor = {
     // x: 0123456789

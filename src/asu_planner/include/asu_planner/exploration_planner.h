@@ -137,7 +137,7 @@ class ExplorationPlanner {
  private:
   void setState(PlannerState s, const std::string& reason, PlannerCommand* cmd);
   void replan(const Pose2d& pose, double pan_rad, double now_s, PlannerCommand* cmd);
-  bool planStillGood(const Pose2d& pose, double now_s);
+  bool planStillGood(double now_s);
   void updateTotals();
 
   ExplorationConfig config_;

@@ -181,14 +181,7 @@ void PlannerServer::onControl(const ros::TimerEvent&) {
       report.reason = error;
     }
     diagnostics_.setStatus(report);
-    if ((now - last_status_).toSec() >= 1.0 || now < last_status_) {
-      asu_msgs::PlannerStatus msg;
-      ros_conv::ToStatusMsg(report, &msg);
-      msg.header.stamp = now;
-      msg.header.frame_id = params_.map_frame;
-      status_pub_.publish(msg);
-      last_status_ = now;
-    }
+    if ((now - last_status_).toSec() >= 1.0 || now < last_status_) publishStatus(report, now);
     return;
   }
   waiting_reason_.clear();
@@ -209,13 +202,13 @@ void PlannerServer::onControl(const ros::TimerEvent&) {
   diagnostics_.setStatus(planner_.status());
   if (cmd.new_plan || cmd.state_changed || (now - last_status_).toSec() >= 1.0 ||
       now < last_status_) {
-    publishStatus(now);
+    publishStatus(planner_.status(), now);
   }
 }
 
-void PlannerServer::publishStatus(const ros::Time& stamp) {
+void PlannerServer::publishStatus(const PlannerStatusReport& report, const ros::Time& stamp) {
   asu_msgs::PlannerStatus msg;
-  ros_conv::ToStatusMsg(planner_.status(), &msg);
+  ros_conv::ToStatusMsg(report, &msg);
   msg.header.stamp = stamp;
   msg.header.frame_id = params_.map_frame;
   status_pub_.publish(msg);

@@ -38,7 +38,7 @@ class PlannerServer {
   void reject(PlannerProblem problem, const std::string& topic, const std::string& why);
   void publishCommand(double linear_mps, double angular_radps, double pan_rad);
   void publishPlan(const ros::Time& stamp);
-  void publishStatus(const ros::Time& stamp);
+  void publishStatus(const PlannerStatusReport& report, const ros::Time& stamp);
 
   ros::NodeHandle nh_;
   PlannerNodeParams params_;
