@@ -68,6 +68,8 @@ int main(int argc, char** argv) {
       else if (k == "--max-sim-time") max_sim_time_s = std::stod(v);
       else if (k == "--start-clearance") start_clearance_m = std::stod(v);
       else if (k == "--json") json_path = v;
+      else if (k == "--camera-rate") config.sim.camera_rate_hz = std::stod(v);
+      else if (k == "--semantic-period") config.semantic_period_s = std::stod(v);
       else if (k == "--objective") {
         if (!planner::ObjectiveFromName(v, &config.planner.objective)) return Usage();
       } else if (k == "--path") {
@@ -151,6 +153,10 @@ int main(int argc, char** argv) {
               loop.timeS(), planner::PlannerStateName(st.state), st.reason.c_str(), loop.distanceM(),
               score.observedFraction(), score.correctFraction(), score.accuracy(),
               score.objects_identified, score.objects_total, collisions, wall.elapsedMs() / 1000.0);
+  const bench::LoopStepTimes& tm = loop.times();
+  std::printf("wall ms: render+physics %.0f fusion %.0f occupancy %.0f semantic %.0f planner %.0f"
+              " (%zu frames)\n", tm.render_ms, tm.fusion_ms, tm.occupancy_ms, tm.semantic_ms,
+              tm.planner_ms, loop.framesIntegrated());
   for (const std::string& e : loop.errors()) std::printf("error: %s\n", e.c_str());
   if (!json_path.empty()) {
     nlohmann::json j = {{"sim_time_s", loop.timeS()}, {"state", planner::PlannerStateName(st.state)},

@@ -21,6 +21,6 @@ max_linear_speed_mps: 0.3
 max_camera_rate_radps: 0.6981  # 40 deg/s
 stop_information: 150.0      # total remaining information (nats) that ends the run
 min_view_score: 1.0          # no view scoring this much: done
-stall_window_s: 120.0        # done when the remaining information fell by less than
+stall_window_s: 120.0        # done when the remaining information fell and the known volume grew by less than
 stall_fraction: 0.02         #   stall_fraction in stall_window_s (0 = off)
 control_rate_hz: 10.0

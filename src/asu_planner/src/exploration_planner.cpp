@@ -200,6 +200,7 @@ void ExplorationPlanner::updateTotals() {
   const double voxel_m3 = std::pow(info_.voxelSizeM(), 3);
   const double box_m3 = g.width * g.height * g.resolution_m * g.resolution_m *
                         (config_.vsf.max_z_m - config_.vsf.min_z_m);
+  status_.known_voxels = known;
   status_.coverage_fraction = box_m3 > 0.0 ? std::min(1.0, known * voxel_m3 / box_m3) : 0.0;
 }
 
@@ -330,21 +331,26 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
              cmd);
     return;
   }
-  // Stalled: the remaining information hardly fell over the last stall_window_s.
-  information_history_.emplace_back(now_s, status_.total_information_nats);
+  // Stalled: the remaining information hardly fell and the known volume hardly grew over the
+  // last stall_window_s.
+  information_history_.push_back({now_s, status_.total_information_nats, status_.known_voxels});
   while (information_history_.size() > 1 &&
-         now_s - information_history_[1].first >= config_.stall_window_s) {
+         now_s - information_history_[1].time_s >= config_.stall_window_s) {
     information_history_.erase(information_history_.begin());
   }
-  const auto& [then_s, then_nats] = information_history_.front();
-  if (config_.stall_fraction > 0.0 && now_s - then_s >= config_.stall_window_s &&
-      then_nats - status_.total_information_nats < config_.stall_fraction * then_nats) {
+  const HistoryEntry& then = information_history_.front();
+  const double info_fall = then.information_nats - status_.total_information_nats;
+  const double known_growth = status_.known_voxels - then.known_voxels;
+  if (config_.stall_fraction > 0.0 && now_s - then.time_s >= config_.stall_window_s &&
+      info_fall < config_.stall_fraction * then.information_nats &&
+      known_growth < config_.stall_fraction * then.known_voxels) {
     follower_.clear();
     status_.stages = t;
     setState(PlannerState::kDone,
-             "the remaining information (" + std::to_string(status_.total_information_nats) +
-                 " nats) fell by less than " + std::to_string(100.0 * config_.stall_fraction) +
-                 "% in " + std::to_string(now_s - then_s) + " s: what is left is out of reach",
+             "in " + std::to_string(now_s - then.time_s) + " s the remaining information (" +
+                 std::to_string(status_.total_information_nats) + " nats) fell and the known "
+                 "volume grew by less than " + std::to_string(100.0 * config_.stall_fraction) +
+                 "%: what is left is out of reach",
              cmd);
     return;
   }

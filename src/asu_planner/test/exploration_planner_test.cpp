@@ -149,6 +149,24 @@ TEST(ExplorationPlanner, DoneWhenTheRemainingInformationStopsFalling) {
   EXPECT_NE(p.status().reason.find("out of reach"), std::string::npos) << p.status().reason;
 }
 
+TEST(ExplorationPlanner, NotDoneWhileTheKnownVolumeGrows) {
+  // A big house: each new room brings as much information as the robot removes, so the total
+  // stays flat, but the map grows: the robot is exploring, not stalled.
+  ExplorationConfig config;
+  config.initial_scan_rad = 0.0;
+  config.stall_window_s = 30.0;
+  config.max_plan_age_s = 5.0;
+  ExplorationPlanner p(config);
+  FeedRoom(&p, 0.0);
+  Pose2d pose{3.0, 3.0, 0.0};
+  double pan = 0.0;
+  for (int k = 0; k < 12; ++k) {  // 30 more known cells (+3.3% of the 900) every 5 s
+    for (int cy = 0; cy < 30; ++cy) p.setGeometryCell(CellIndex(30 + k, cy, 0), 64, 16, 0, 0.0f);
+    Drive(&p, &pose, &pan, 0.1 + 5.0 * k, 5.0);
+  }
+  EXPECT_FALSE(p.finished()) << p.status().reason;
+}
+
 TEST(ExplorationPlanner, BoxedInRobotIsStuckOrDoneWithAReasonNeverSpinning) {
   ExplorationConfig config;
   config.initial_scan_rad = 0.0;

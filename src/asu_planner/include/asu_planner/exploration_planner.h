@@ -54,9 +54,11 @@ struct ExplorationConfig {
   FollowerConfig follower;
   double initial_scan_rad = 6.2832;      // camera turn of the initial scan (0 = none)
   double stop_information = 150.0;       // total remaining information (nats) that ends the run
-  // The run also ends when the remaining information fell by less than stall_fraction of its
-  // value over the last stall_window_s (the scene is as understood as this robot can make it:
-  // what is left lies where its camera cannot reach). stall_fraction 0 = off.
+  // The run also ends when, over the last stall_window_s, the remaining information fell by less
+  // than stall_fraction of its value AND the known volume grew by less than stall_fraction (the
+  // robot neither understands what it has seen better nor discovers more: what is left lies where
+  // its camera cannot reach). While a large house is explored the total hardly falls (every new
+  // room brings its own information), so the known volume must stall too. stall_fraction 0 = off.
   double stall_window_s = 120.0;
   double stall_fraction = 0.02;
   double worthless_fraction = 0.3;       // replan when the target's gain falls below this share
@@ -85,6 +87,7 @@ struct PlannerStatusReport {
   std::string reason;  // why waiting / done / stuck; empty otherwise
   double total_information_nats = 0.0;
   double coverage_fraction = 0.0;
+  double known_voxels = 0.0;  // voxels the information grid knows (observed volume)
   StageTimes stages;   // of the last replanning
   unsigned nbv_targets = 0, nbv_reached = 0, plans_failed = 0, recoveries = 0;
   VsfUpdateStats vsf;
@@ -162,7 +165,10 @@ class ExplorationPlanner {
   double scan_start_s_ = 0.0, scan_start_pan_ = 0.0;
   double plan_time_s_ = 0.0, last_check_s_ = 0.0;
   int failed_plans_ = 0;
-  std::vector<std::pair<double, double>> information_history_;  // (time, total) per replanning
+  struct HistoryEntry {
+    double time_s, information_nats, known_voxels;
+  };
+  std::vector<HistoryEntry> information_history_;  // per replanning
 };
 
 }  // namespace asu::planner
