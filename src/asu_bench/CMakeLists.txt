@@ -22,11 +22,15 @@ list(FILTER catkin_LIBRARIES EXCLUDE REGEX "asu_occupancy_ros")
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 get_filename_component(ASU_BENCH_REAL_DIR ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)
 add_definitions(-DASU_BENCH_DEFAULT_MODEL="${ASU_BENCH_REAL_DIR}/../asu_semantic/model/semnet_v1.onnx")
+# The bookstore of the shared worlds, run by asu_bench when the file is there.
+get_filename_component(ASU_BENCH_SHARED_DIR ${ASU_BENCH_REAL_DIR}/../../../shared ABSOLUTE)
+add_definitions(-DASU_BENCH_DEFAULT_WORLD="${ASU_BENCH_SHARED_DIR}/worlds/aws_bookstore/worlds/bookstore.world")
+add_definitions(-DASU_BENCH_REPORT_SCRIPT="${ASU_BENCH_REAL_DIR}/scripts/bench_report.py")
 
 # ROS-free core: the whole loop in one process, workloads and metrics of the benchmark programs.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(asu_bench ${CORE_SOURCES})
-target_link_libraries(asu_bench ${catkin_LIBRARIES})
+target_link_libraries(asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 
 add_executable(asu_mapping_bench tools/mapping_bench.cpp)
 target_link_libraries(asu_mapping_bench asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
@@ -34,7 +38,11 @@ add_executable(asu_planner_bench tools/planner_bench.cpp)
 target_link_libraries(asu_planner_bench asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 add_executable(asu_exploration_run tools/exploration_run.cpp)
 target_link_libraries(asu_exploration_run asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
-install(TARGETS asu_bench asu_mapping_bench asu_planner_bench asu_exploration_run
+# rosrun asu_bench asu_bench: the sweep (the library already holds the target name asu_bench).
+add_executable(asu_bench_sweep tools/bench.cpp)
+set_target_properties(asu_bench_sweep PROPERTIES OUTPUT_NAME asu_bench)
+target_link_libraries(asu_bench_sweep asu_bench ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
+install(TARGETS asu_bench asu_bench_sweep asu_mapping_bench asu_planner_bench asu_exploration_run
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

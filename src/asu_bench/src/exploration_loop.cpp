@@ -96,6 +96,7 @@ void ExplorationLoop::pushSemantics() {
   }
   times_.semantic_ms += w.elapsedMs();
   w.restart();
+  updated_semantic_.insert(updated_semantic_.end(), updated.begin(), updated.end());
   for (const BlockIndex& b : updated) {
     const semantic::SemanticBlock* block = semantic_->findBlock(b);
     if (!block) {
@@ -114,6 +115,14 @@ void ExplorationLoop::pushSemantics() {
     planner_.setSemanticBlock(view);
   }
   times_.planner_ms += w.elapsedMs();
+}
+
+std::vector<BlockIndex> ExplorationLoop::takeUpdatedSemanticBlocks() {
+  std::vector<BlockIndex> out;
+  out.swap(updated_semantic_);
+  std::sort(out.begin(), out.end(), fusion::BlockIndexLess());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 void ExplorationLoop::flushMapsToPlanner() {
@@ -143,8 +152,13 @@ bool ExplorationLoop::step() {
   if (now + 1e-9 >= next_control_s_) {
     next_control_s_ += 1.0 / config_.control_rate_hz;
     w.restart();
+    const unsigned replans = planner_.status().replans;
     const planner::PlannerCommand cmd = planner_.step(pose, sim_.robot().panRad(), now);
     times_.planner_ms += w.elapsedMs();
+    if (planner_.status().replans != replans) {
+      replan_ms_.push_back(planner_.status().stages.totalMs());
+      planning_wait_ms_ += replan_ms_.back();
+    }
     sim_.robot().setCommand(cmd.linear_mps, cmd.angular_radps);
     sim_.robot().setPanTarget(cmd.pan_rad);
   }

@@ -312,6 +312,7 @@ bool ExplorationPlanner::planStillGood(double now_s) {
 
 void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s,
                                 PlannerCommand* cmd) {
+  ++status_.replans;
   StageTimes t;
   t.entropy_ms = entropy_ms_since_plan_;
   entropy_ms_since_plan_ = 0.0;

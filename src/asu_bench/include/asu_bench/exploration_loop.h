@@ -59,6 +59,12 @@ class ExplorationLoop {
   const LoopStepTimes& times() const { return times_; }
   std::size_t framesIntegrated() const { return frames_; }
   const std::vector<std::string>& errors() const { return errors_; }
+  // Wall ms of each replanning (field update + NBV + A*) and their sum: the time a robot with
+  // this computer waits for its plans (the paper's "time" counts it; the simulated clock does not).
+  const std::vector<double>& replanMs() const { return replan_ms_; }
+  double planningWaitMs() const { return planning_wait_ms_; }
+  // Semantic blocks recomputed or removed since the last call (sorted, unique).
+  std::vector<BlockIndex> takeUpdatedSemanticBlocks();
   // Pushes pending map changes to the planner now (for benchmarks that time the planner alone).
   void flushMapsToPlanner();
 
@@ -82,6 +88,9 @@ class ExplorationLoop {
   std::size_t frames_ = 0;
   LoopStepTimes times_;
   std::vector<std::string> errors_;
+  std::vector<double> replan_ms_;
+  double planning_wait_ms_ = 0.0;
+  std::vector<BlockIndex> updated_semantic_;
 };
 
 }  // namespace asu::bench

@@ -90,6 +90,7 @@ struct PlannerStatusReport {
   double known_voxels = 0.0;  // voxels the information grid knows (observed volume)
   StageTimes stages;   // of the last replanning
   unsigned nbv_targets = 0, nbv_reached = 0, plans_failed = 0, recoveries = 0;
+  unsigned replans = 0;  // replannings so far (each sets stages)
   VsfUpdateStats vsf;
 };
 

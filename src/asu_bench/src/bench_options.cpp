@@ -1,0 +1,303 @@
+#include "asu_bench/bench_options.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace asu::bench {
+
+namespace {
+
+struct MethodEntry {
+  Method method;
+  const char* name;
+};
+constexpr MethodEntry kMethods[] = {
+    {Method::kOurs, "ours"},
+    {Method::kOccupancyOnly, "occupancy_only"},
+    {Method::kSemanticOnly, "semantic_only"},
+    {Method::kNearestFrontier, "nearest_frontier"},
+    {Method::kDijkstra, "dijkstra"},
+    {Method::kFixedForward, "fixed_forward"},
+};
+
+Status ParseNumber(const std::string& option, const std::string& text, double* out) {
+  try {
+    std::size_t used = 0;
+    *out = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(*out)) return Status::Ok();
+  } catch (const std::exception&) {
+  }
+  return Status::Error(option + ": '" + text + "' is not a number");
+}
+
+Status ParseInt(const std::string& option, const std::string& text, long long* out) {
+  try {
+    std::size_t used = 0;
+    *out = std::stoll(text, &used);
+    if (used == text.size()) return Status::Ok();
+  } catch (const std::exception&) {
+  }
+  return Status::Error(option + ": '" + text + "' is not an integer");
+}
+
+Status ParseMethods(const std::string& text, std::vector<Method>* out) {
+  out->clear();
+  std::stringstream ss(text);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    Method m;
+    if (!MethodFromName(name, &m)) {
+      return Status::Error("--methods: unknown method '" + name + "' (known: ours, occupancy_only,"
+                           " semantic_only, nearest_frontier, dijkstra, fixed_forward)");
+    }
+    for (Method seen : *out) {
+      if (seen == m) return Status::Error("--methods: '" + name + "' given twice");
+    }
+    out->push_back(m);
+  }
+  if (out->empty()) return Status::Error("--methods: empty list");
+  // Report order, whatever the order given.
+  std::vector<Method> ordered;
+  for (Method m : AllMethods()) {
+    for (Method given : *out) {
+      if (given == m) ordered.push_back(m);
+    }
+  }
+  *out = ordered;
+  return Status::Ok();
+}
+
+Status ParseShard(const std::string& text, int* index, int* count) {
+  const std::size_t slash = text.find('/');
+  long long i = 0, n = 0;
+  if (slash == std::string::npos || !ParseInt("--shard", text.substr(0, slash), &i).ok() ||
+      !ParseInt("--shard", text.substr(slash + 1), &n).ok() || n < 1 || i < 1 || i > n ||
+      n > 100000) {
+    return Status::Error("--shard: '" + text + "' is not i/n with 1 <= i <= n");
+  }
+  *index = static_cast<int>(i);
+  *count = static_cast<int>(n);
+  return Status::Ok();
+}
+
+}  // namespace
+
+const std::vector<Method>& AllMethods() {
+  static const std::vector<Method> all = [] {
+    std::vector<Method> v;
+    for (const MethodEntry& e : kMethods) v.push_back(e.method);
+    return v;
+  }();
+  return all;
+}
+
+const char* MethodName(Method m) {
+  for (const MethodEntry& e : kMethods) {
+    if (e.method == m) return e.name;
+  }
+  return "unknown";
+}
+
+bool MethodFromName(const std::string& name, Method* m) {
+  for (const MethodEntry& e : kMethods) {
+    if (name == e.name) {
+      *m = e.method;
+      return true;
+    }
+  }
+  return false;
+}
+
+planner::ExplorationConfig PlannerConfigFor(Method m, const planner::ExplorationConfig& ours) {
+  planner::ExplorationConfig c = ours;
+  switch (m) {
+    case Method::kOurs:
+      break;
+    case Method::kOccupancyOnly:
+      c.objective = planner::Objective::kOccupancyOnly;
+      break;
+    case Method::kSemanticOnly:
+      c.objective = planner::Objective::kSemanticOnly;
+      break;
+    case Method::kNearestFrontier:
+      c.objective = planner::Objective::kNearestFrontier;
+      break;
+    case Method::kDijkstra:
+      c.lattice.path_mode = planner::PathMode::kDijkstra;
+      break;
+    case Method::kFixedForward:
+      c.lattice.camera_mode = planner::CameraMode::kFixedForward;
+      break;
+  }
+  return c;
+}
+
+std::string RunSpec::id() const { return scene.id + "__" + MethodName(method); }
+
+Status BenchOptions::validate() const {
+  if (scenes < 0 || scenes > 10000) return Status::Error("--scenes must be in [0, 10000]");
+  if (!(min_area_m2 > 0.0 && min_area_m2 <= max_area_m2)) {
+    return Status::Error("--min-area and --max-area must satisfy 0 < min <= max");
+  }
+  if (methods.empty()) return Status::Error("--methods: empty list");
+  if (!(max_sim_time_s > 0.0 && max_sim_time_s <= 86400.0)) {
+    return Status::Error("--max-sim-time must be in (0, 86400] s");
+  }
+  if (!(sample_period_s >= 0.1 && sample_period_s <= max_sim_time_s)) {
+    return Status::Error("--sample-period must be in [0.1 s, --max-sim-time]");
+  }
+  if (!(camera_rate_hz > 0.0 && camera_rate_hz <= 100.0)) {
+    return Status::Error("--camera-rate must be in (0, 100] Hz");
+  }
+  if (!(semantic_period_s > 0.0 && semantic_period_s <= 60.0)) {
+    return Status::Error("--semantic-period must be in (0, 60] s");
+  }
+  if (!(start_clearance_m >= 0.0 && start_clearance_m <= 5.0)) {
+    return Status::Error("--start-clearance must be in [0, 5] m");
+  }
+  if (jobs < 1 || jobs > 256) return Status::Error("--jobs must be in [1, 256]");
+  if (shard_count < 1 || shard_index < 1 || shard_index > shard_count) {
+    return Status::Error("--shard must be i/n with 1 <= i <= n");
+  }
+  if (out_dir.empty()) return Status::Error("--out must not be empty");
+  if (model_path.empty()) return Status::Error("--model must not be empty");
+  for (const std::string& f : scene_files) {
+    if (!std::filesystem::is_regular_file(f)) return Status::Error("--scene: no such file: " + f);
+  }
+  if (scenes == 0 && scene_files.empty() &&
+      (default_world.empty() || !std::filesystem::is_regular_file(default_world))) {
+    return Status::Error("--scenes 0 and no --scene: nothing to run");
+  }
+  return Status::Ok();
+}
+
+std::string BenchUsage() {
+  return "usage: asu_bench [--scenes N] [--seed S] [--min-area M2] [--max-area M2]\n"
+         "                 [--scene FILE]... [--no-default-world] [--methods a,b,...]\n"
+         "                 [--max-sim-time S] [--sample-period S] [--camera-rate HZ]\n"
+         "                 [--semantic-period S] [--start-clearance M] [--model FILE]\n"
+         "                 [--out DIR] [--jobs N] [--shard i/n] [--no-report]\n"
+         "       asu_bench merge --out DIR SHARD_DIR...\n";
+}
+
+Status ParseBenchArgs(const std::vector<std::string>& args, BenchOptions* o) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& k = args[i];
+    if (k == "--no-default-world") {
+      o->default_world.clear();
+      continue;
+    }
+    if (k == "--no-report") {
+      o->plots = false;
+      continue;
+    }
+    if (k.rfind("--", 0) != 0) return Status::Error("unexpected argument '" + k + "'");
+    if (i + 1 >= args.size()) return Status::Error(k + ": missing value");
+    const std::string& v = args[++i];
+    double d = 0.0;
+    long long n = 0;
+    Status s = Status::Ok();
+    if (k == "--scenes") {
+      if ((s = ParseInt(k, v, &n)).ok()) o->scenes = static_cast<int>(n);
+    } else if (k == "--seed") {
+      if ((s = ParseInt(k, v, &n)).ok()) {
+        if (n < 0 || n > 0xFFFFFFFFLL) return Status::Error("--seed must be in [0, 2^32)");
+        o->seed = static_cast<std::uint32_t>(n);
+      }
+    } else if (k == "--min-area") {
+      if ((s = ParseNumber(k, v, &d)).ok()) o->min_area_m2 = d;
+    } else if (k == "--max-area") {
+      if ((s = ParseNumber(k, v, &d)).ok()) o->max_area_m2 = d;
+    } else if (k == "--scene") {
+      o->scene_files.push_back(v);
+    } else if (k == "--methods") {
+      s = ParseMethods(v, &o->methods);
+    } else if (k == "--max-sim-time") {
+      if ((s = ParseNumber(k, v, &d)).ok()) o->max_sim_time_s = d;
+    } else if (k == "--sample-period") {
+      if ((s = ParseNumber(k, v, &d)).ok()) o->sample_period_s = d;
+    } else if (k == "--camera-rate") {
+      if ((s = ParseNumber(k, v, &d)).ok()) o->camera_rate_hz = d;
+    } else if (k == "--semantic-period") {
+      if ((s = ParseNumber(k, v, &d)).ok()) o->semantic_period_s = d;
+    } else if (k == "--start-clearance") {
+      if ((s = ParseNumber(k, v, &d)).ok()) o->start_clearance_m = d;
+    } else if (k == "--model") {
+      o->model_path = v;
+    } else if (k == "--out") {
+      o->out_dir = v;
+    } else if (k == "--jobs") {
+      if ((s = ParseInt(k, v, &n)).ok()) o->jobs = static_cast<int>(std::min(n, 100000LL));
+    } else if (k == "--run") {
+      o->run_only = v;
+    } else if (k == "--shard") {
+      s = ParseShard(v, &o->shard_index, &o->shard_count);
+    } else {
+      return Status::Error("unknown option '" + k + "'");
+    }
+    if (!s.ok()) return s;
+  }
+  return o->validate();
+}
+
+std::vector<SceneSpec> SceneSet(const BenchOptions& o) {
+  std::vector<SceneSpec> out;
+  for (int k = 0; k < o.scenes; ++k) {
+    SceneSpec s;
+    s.seed = o.seed + static_cast<std::uint32_t>(k);
+    s.id = "house_s" + std::to_string(s.seed);
+    out.push_back(s);
+  }
+  std::vector<std::string> files = o.scene_files;
+  if (!o.default_world.empty() && std::filesystem::is_regular_file(o.default_world)) {
+    files.push_back(o.default_world);
+  }
+  for (const std::string& f : files) {
+    SceneSpec s;
+    s.generated = false;
+    s.path = f;
+    s.id = std::filesystem::path(f).stem().string();
+    bool taken = false;
+    for (const SceneSpec& other : out) taken |= other.id == s.id;
+    if (taken) continue;  // the same file twice (or a file named like a house): run it once
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<RunSpec> AllRuns(const BenchOptions& o) {
+  std::vector<RunSpec> out;
+  for (const SceneSpec& s : SceneSet(o)) {
+    for (Method m : o.methods) out.push_back(RunSpec{s, m});
+  }
+  return out;
+}
+
+std::vector<RunSpec> ShardRuns(const BenchOptions& o) {
+  std::vector<RunSpec> all = AllRuns(o), out;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (static_cast<int>(k % static_cast<std::size_t>(o.shard_count)) == o.shard_index - 1) {
+      out.push_back(all[k]);
+    }
+  }
+  return out;
+}
+
+nlohmann::json OptionsJson(const BenchOptions& o) {
+  nlohmann::json methods = nlohmann::json::array();
+  for (Method m : o.methods) methods.push_back(MethodName(m));
+  return {{"scenes", o.scenes},
+          {"seed", o.seed},
+          {"min_area_m2", o.min_area_m2},
+          {"max_area_m2", o.max_area_m2},
+          {"methods", methods},
+          {"max_sim_time_s", o.max_sim_time_s},
+          {"sample_period_s", o.sample_period_s},
+          {"camera_rate_hz", o.camera_rate_hz},
+          {"semantic_period_s", o.semantic_period_s},
+          {"start_clearance_m", o.start_clearance_m},
+          {"model", std::filesystem::path(o.model_path).filename().string()}};
+}
+
+}  // namespace asu::bench
