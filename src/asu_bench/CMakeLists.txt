@@ -47,10 +47,22 @@ install(TARGETS asu_bench asu_bench_sweep asu_mapping_bench asu_planner_bench as
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+catkin_install_python(PROGRAMS scripts/bench_report.py
+                      DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   file(GLOB TESTS CONFIGURE_DEPENDS test/*_test.cpp)
   if(TESTS)
     catkin_add_gtest(asu_bench_test ${TESTS})
-    target_link_libraries(asu_bench_test asu_bench ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(asu_bench_test asu_bench ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+    target_compile_definitions(asu_bench_test PRIVATE
+                               ASU_BENCH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
   endif()
+  # The report from hand-made runs with known answers (fast), then the sweep end to end on the
+  # tiny room: --jobs, --shard, merge, resume.
+  add_test(NAME asu_bench_report_test
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/bench_report_test.py)
+  add_test(NAME asu_bench_shard_merge_test
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/shard_merge_test.py
+                   $<TARGET_FILE:asu_bench_sweep> ${CMAKE_CURRENT_SOURCE_DIR}/test/scenes/tiny_room.yaml)
 endif()

@@ -14,5 +14,7 @@
   <depend>asu_planner</depend>
   <depend>libopencv-dev</depend>
   <depend>nlohmann-json3-dev</depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>rosunit</test_depend>
 </package>

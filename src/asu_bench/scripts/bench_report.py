@@ -45,7 +45,9 @@ HEADER = ("scene,method,sample,sim_time_s,time_s,distance_m,observed_voxels,corr
 STRING_COLUMNS = {"scene", "method", "planner_state"}
 STAGES = ("render", "fusion", "occupancy", "semantic", "planner", "planning_wait")
 WALL_COLUMNS = {"time_s"} | {s + "_ms" for s in STAGES}  # differ between executions
-WALL_JSON_KEYS = {"replan_ms", "frames", "wall_s", "command"}  # idem (command: per shard)
+# JSON fields that differ between executions (command: per shard; final.time_s, stage_ms: wall).
+WALL_JSON_FIELDS = ("replan_ms", "frames", "wall_s", "command", "stage_ms") + \
+    tuple("final." + c for c in sorted(WALL_COLUMNS))
 PER_SHARD_OPTIONS = frozenset()  # options keys allowed to differ between shards (none for now)
 SCENE_KINDS = ("generated", "file")
 THRESHOLD = 0.9
@@ -73,6 +75,10 @@ def method_key(method):
 
 def is_num(v):
     return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def median(values):
+    return statistics.median(values) if values else None
 
 
 def mean(values):
@@ -173,7 +179,14 @@ class Run:
     def deterministic(self):
         keep = [i for i, name in enumerate(HEADER) if name not in WALL_COLUMNS]
         rows = [[f[i] for i in keep] for f in self.fields]
-        meta = {k: v for k, v in self.meta.items() if k not in WALL_JSON_KEYS}
+        meta = json.loads(json.dumps(self.meta))
+        for field in WALL_JSON_FIELDS:
+            *parents, leaf = field.split(".")
+            node = meta
+            for part in parents:
+                node = node.get(part) if isinstance(node, dict) else None
+            if isinstance(node, dict):
+                node.pop(leaf, None)
         return rows, meta
 
     def conflict(self, other):
@@ -209,9 +222,12 @@ def load_runs(in_dirs, out_dir):
                        {n[:-5] for n in names if n.endswith(".json")})
         for stem in stems:
             csv_path, json_path = (os.path.join(runs_dir, stem + e) for e in (".csv", ".json"))
-            for path, partner in ((csv_path, json_path), (json_path, csv_path)):
-                if not os.path.isfile(path):
-                    raise ReportError("%s: missing (its pair %s exists)" % (path, partner))
+            if not os.path.isfile(json_path):  # the runner writes the JSON last: interrupted
+                print("bench_report: warning: %s has no .json: an unfinished run, skipped" %
+                      csv_path, file=sys.stderr)
+                continue
+            if not os.path.isfile(csv_path):
+                raise ReportError("%s: missing (its pair %s exists)" % (csv_path, json_path))
             run = Run(csv_path, json_path)
             first = runs.get(run.run_id)
             if first is None:
@@ -272,7 +288,8 @@ def run_stats(run, threshold):
     sim = f["sim_time_s"]
     return {
         "distance_m": f["distance_m"], "time_s": f["time_s"], "sim_time_s": sim,
-        "observed_fraction": f["observed_voxels"] / gt, "correct_fraction": f["correct_voxels"] / gt,
+        "observed_fraction": f["observed_voxels"] / gt,
+        "correct_fraction": f["correct_voxels"] / gt,
         "correct_voxels": f["correct_voxels"], "voxel_accuracy": f["voxel_accuracy"],
         "objects_identified": f["objects_identified"], "objects_total": f["objects_total"],
         "objects_identified_fraction": f["objects_identified"] / f["objects_total"]
@@ -281,7 +298,7 @@ def run_stats(run, threshold):
         "reached": d90 is not None,
         "distance_to_90_m": d90 if d90 is not None else f["distance_m"],
         "time_to_90_s": t90 if t90 is not None else f["time_s"],
-        "nbv_ms_median": statistics.median(run.meta["replan_ms"]) if run.meta["replan_ms"] else None,
+        "nbv_ms_median": median(run.meta["replan_ms"]),
         "end_state": run.meta["end"]["state"], "frames": run.meta["frames"],
         "wall_s": run.meta["wall_s"],
         "ms_per_sim_s": {s: f[s + "_ms"] / sim if sim > 0 else None for s in STAGES},
@@ -322,7 +339,7 @@ def analyse(runs):
         entry = {k: mean([st[k] for st in chosen]) for k in AVERAGED}
         replans = [v for r in gen_runs(method) for v in r.meta["replan_ms"]]
         entry.update({"runs": len(chosen), "reached": sum(st["reached"] for st in chosen),
-                      "nbv_ms_median": statistics.median(replans) if replans else None,
+                      "nbv_ms_median": median(replans),
                       "end_states": {e: sum(st["end_state"] == e for st in chosen)
                                      for e in sorted({st["end_state"] for st in chosen})},
                       "ms_per_sim_s": {s: mean([st["ms_per_sim_s"][s] for st in chosen])
@@ -352,8 +369,7 @@ def analyse(runs):
               "final_voxel_accuracy": (mean(acc), len(acc), 0.85, ">="),
               "meters_per_m2": (mean(mpm), len(mpm), 1.0, "<="),
               "combined_vs_best_single": (mean(cvb), len(cvb), 1.0, ">="),
-              "nbv_ms_median": (statistics.median(ours_replans) if ours_replans else None,
-                                len(gen_runs("ours")), None, None)}
+              "nbv_ms_median": (median(ours_replans), len(gen_runs("ours")), None, None)}
     targets = {}
     for key, (value, n, limit, op) in values.items():
         passed = None if limit is None else (
@@ -366,12 +382,12 @@ def analyse(runs):
     summary.update({
         "targets": targets, "per_method": per_method, "per_scene": per_scene,
         "ours_not_reached_scenes": [s for o, _, s in ours if not o["reached"]],
-        "scenes": {kind: sum(v["kind"] == kind for v in per_scene.values()) for kind in SCENE_KINDS},
+        "scenes": {k: sum(v["kind"] == k for v in per_scene.values()) for k in SCENE_KINDS},
         "missing_runs": sorted((e for e in expected if e not in present), key=run_id_key),
         "command": sorted({r.meta["command"] for r in runs}), "options": options})
-    if PER_SHARD_OPTIONS:
-        summary["per_shard_options"] = {
-            k: sorted({json.dumps(r.meta["options"].get(k)) for r in runs}) for k in PER_SHARD_OPTIONS}
+    if PER_SHARD_OPTIONS:  # their distinct values (JSON text), as the other options can't hold them
+        summary["per_shard_options"] = {k: sorted({json.dumps(r.meta["options"].get(k))
+                                                   for r in runs}) for k in PER_SHARD_OPTIONS}
     return summary
 
 
@@ -423,7 +439,7 @@ def table(rows_of_stats, averaged):
                  ("yes" if st["reached"] else "no"),
                  fmt(st["distance_m"]), fmt(st["time_s"]), fmt(st["observed_fraction"], 1, 100),
                  fmt(st["correct_fraction"], 1, 100), fmt(st["voxel_accuracy"], 1, 100),
-                 "%s/%s" % (fmt(st["objects_identified"], digits), fmt(st["objects_total"], digits)),
+                 fmt(st["objects_identified"], digits) + "/" + fmt(st["objects_total"], digits),
                  fmt(st["nbv_ms_median"])]
         if not averaged:
             cells.insert(-1, st["end_state"])
@@ -454,7 +470,8 @@ def write_report(summary, plots, path):
     out.append("Ours did not reach the 90%% level in: %s." % (
         ", ".join(summary["ours_not_reached_scenes"]) or "none"))
     missing = summary["missing_runs"]
-    out += ["", "Missing runs (%d)%s" % (len(missing), ": " + ", ".join(missing) if missing else ".")]
+    out += ["", "Missing runs (%d)%s" % (len(missing),
+                                         ": " + ", ".join(missing) if missing else ".")]
     out += ["", "## Averages over the %d generated scenes (paper Table 2, Figures 4, 5, 7)" % n_gen,
             ""] + table(summary["per_method"].items(), True)
     for kind, title in (("generated", "Generated scenes"),
@@ -597,7 +614,7 @@ def main(argv=None):
             f.write(json.dumps(summary, sort_keys=True, indent=2, allow_nan=False) + "\n")
         plots = write_plots(runs, os.path.join(args.out, "plots"))
         write_report(summary, plots, os.path.join(args.out, "report.md"))
-    except ReportError as e:
+    except (ReportError, OSError) as e:
         print("bench_report: error: %s" % e, file=sys.stderr)
         return 1
     missing = summary["missing_runs"]

@@ -192,7 +192,13 @@ Status ParseBenchArgs(const std::vector<std::string>& args, BenchOptions* o) {
       o->plots = false;
       continue;
     }
-    if (k.rfind("--", 0) != 0) return Status::Error("unexpected argument '" + k + "'");
+    static const char* kValued[] = {"--scenes", "--seed", "--min-area", "--max-area", "--scene",
+                                    "--methods", "--max-sim-time", "--sample-period",
+                                    "--camera-rate", "--semantic-period", "--start-clearance",
+                                    "--model", "--out", "--jobs", "--run", "--shard"};
+    bool known = false;
+    for (const char* name : kValued) known |= k == name;
+    if (!known) return Status::Error("unknown option '" + k + "'");
     if (i + 1 >= args.size()) return Status::Error(k + ": missing value");
     const std::string& v = args[++i];
     double d = 0.0;
@@ -233,8 +239,6 @@ Status ParseBenchArgs(const std::vector<std::string>& args, BenchOptions* o) {
       o->run_only = v;
     } else if (k == "--shard") {
       s = ParseShard(v, &o->shard_index, &o->shard_count);
-    } else {
-      return Status::Error("unknown option '" + k + "'");
     }
     if (!s.ok()) return s;
   }

@@ -24,7 +24,8 @@ except ImportError:  # a pyenv python first in PATH: Debian's python3 has numpy 
         os.execv("/usr/bin/python3", ["/usr/bin/python3", os.path.abspath(__file__)] + sys.argv[1:])
     raise
 
-SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "bench_report.py")
+SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts",
+                      "bench_report.py")
 spec = importlib.util.spec_from_file_location("bench_report", SCRIPT)
 br = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(br)
@@ -82,6 +83,9 @@ def write_run(runs_dir, scene, method, rows=None, wall=0.0, options=None, expect
             "method": method, "objective": "combined", "path_mode": "field_guided",
             "camera_mode": "pan", "end": {"state": "done", "reason": "no NBV left",
                                           "sim_time_s": float(rows[-1][0])},
+            "final": {"distance_m": float(rows[-1][1]), "time_s": rows[-1][0] + wall,
+                      "correct_voxels": rows[-1][3]},
+            "stage_ms": {"render": 100.0 + wall}, "errors": [], "scene_path": "",
             "replan_ms": [v + wall for v in REPLAN[scene]], "frames": 300 + int(wall),
             "wall_s": 20.0 + wall, "options": dict(OPTIONS, **(options or {})),
             "command": "asu_bench --scenes 2 --seed 1 --out shard%d" % int(wall),
@@ -194,7 +198,8 @@ class BenchReportTest(unittest.TestCase):
             report = f.read()
         for text in ("| distance_ratio_vs_dijkstra | 0.738 | <= 0.85 | PASS | 2 |",
                      "### bookstore", "not part of the targets", "Missing runs (0).",
-                     "asu_bench --scenes 2 --seed 1 --out shard0", "(plots/fig7_field_vs_dijkstra.png)"):
+                     "asu_bench --scenes 2 --seed 1 --out shard0",
+                     "(plots/fig7_field_vs_dijkstra.png)"):
             self.assertIn(text, report)
         for name, *_ in br.FIGURES:
             with open(os.path.join(self.all_dir, "plots", name), "rb") as f:
@@ -222,10 +227,25 @@ class BenchReportTest(unittest.TestCase):
                          ["asu_bench --scenes 2 --seed 1 --out shard0",
                           "asu_bench --scenes 2 --seed 1 --out shard1"])
 
+    def test_methods_and_scenes_missing(self):
+        d = self.dir("few")
+        write_run(os.path.join(d, "runs"), "house_s2", "ours")
+        write_run(os.path.join(d, "runs"), "bookstore", "dijkstra")
+        self.assertEqual(run_report(d, d), (0, ""))
+        s = load_summary(d)
+        self.assertEqual(len(s["missing_runs"]), 16)
+        self.assertEqual(list(s["per_method"]), ["ours"])
+        for key in ("distance_ratio_vs_dijkstra", "combined_vs_best_single"):
+            self.assertEqual((s[key], s["targets"][key]["pass"]), (None, False))
+        self.assertAlmostEqual(s["meters_per_m2"], 0.2)
+        for name, *_ in br.FIGURES:
+            self.assertTrue(os.path.isfile(os.path.join(d, "plots", name)))
+
     def test_conflicting_duplicate(self):
         a, b = self.dir("conflict_a"), self.dir("conflict_b")
         write_all(a)
-        rows = [r if i != 2 else (20, 6.5, 800, 700, 7) for i, r in enumerate(ROWS["house_s2"]["ours"])]
+        rows = list(ROWS["house_s2"]["ours"])
+        rows[2] = (20, 6.5, 800, 700, 7)  # 6 m in shard A
         write_run(os.path.join(b, "runs"), "house_s2", "ours", rows=rows)
         rc, err = run_report(self.dir("conflict_out"), a, b)
         self.assertEqual(rc, 1)
@@ -245,7 +265,11 @@ class BenchReportTest(unittest.TestCase):
         d = self.dir("partial")
         write_all(d, skip=("house_s10__dijkstra", "house_s2__ours"))
         write_run(os.path.join(d, "runs"), "house_s2", "ours", rows=ROWS["house_s2"]["ours"][:3])
-        self.assertEqual(run_report(d, d), (0, ""))
+        with open(os.path.join(d, "runs", "house_s10__dijkstra.csv"), "w") as f:
+            f.write("unfinished run: the runner writes the .json last\n")
+        rc, err = run_report(d, d)
+        self.assertEqual(rc, 0)
+        self.assertIn("house_s10__dijkstra.csv has no .json: an unfinished run, skipped", err)
         s = load_summary(d)
         self.assertEqual(s["missing_runs"], ["house_s10__dijkstra"])
         # house_s2: ours tops at 700 < 0.9 * 800 (occupancy_only): not reached, out of the ratios.

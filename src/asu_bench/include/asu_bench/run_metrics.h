@@ -44,6 +44,10 @@ class LabelTracker {
  public:
   LabelTracker(const sim::GroundTruthGrid& gt, const sim::CoverageConfig& config);
   void update(const semantic::SemanticMap& map, const std::vector<BlockIndex>& updated);
+  // One block's labels directly (what update() does per block; tests label by hand).
+  Status setLabels(const BlockIndex& block, const sim::CoverageEvaluator::BlockLabels& labels) {
+    return eval_.setBlock(block, labels);
+  }
   sim::CoverageScore score() const { return eval_.score(); }
   const sim::CoverageEvaluator& evaluator() const { return eval_; }
 
