@@ -49,6 +49,7 @@ install(TARGETS asu_bench asu_bench_sweep asu_mapping_bench asu_planner_bench as
 
 catkin_install_python(PROGRAMS scripts/bench_report.py
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/bench_runs.py scripts/bench_plots.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   file(GLOB TESTS CONFIGURE_DEPENDS test/*_test.cpp)

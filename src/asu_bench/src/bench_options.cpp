@@ -173,12 +173,29 @@ Status BenchOptions::validate() const {
 }
 
 std::string BenchUsage() {
-  return "usage: asu_bench [--scenes N] [--seed S] [--min-area M2] [--max-area M2]\n"
-         "                 [--scene FILE]... [--no-default-world] [--methods a,b,...]\n"
-         "                 [--max-sim-time S] [--sample-period S] [--camera-rate HZ]\n"
-         "                 [--semantic-period S] [--start-clearance M] [--model FILE]\n"
-         "                 [--out DIR] [--jobs N] [--shard i/n] [--no-report]\n"
-         "       asu_bench merge --out DIR SHARD_DIR...\n";
+  return "usage: asu_bench [options]                      the sweep, then the report\n"
+         "       asu_bench merge --out DIR SHARD_DIR...     one report from shards' folders\n"
+         "scenes:\n"
+         "  --scenes N            generated houses (default 20), seeds S .. S+N-1\n"
+         "  --seed S              first house seed, also the noise seed of file scenes (1)\n"
+         "  --min-area/--max-area floor area of the generated houses, m2 (100, 250)\n"
+         "  --scene FILE          a scene file (.yaml) or Gazebo world (.world); repeatable\n"
+         "  --no-default-world    leave out the bookstore of ../shared (run when present)\n"
+         "runs:\n"
+         "  --methods a,b,...     of ours, occupancy_only, semantic_only, nearest_frontier,\n"
+         "                        dijkstra, fixed_forward (default all)\n"
+         "  --max-sim-time S      a run ends when the planner is done or at S (1800)\n"
+         "  --sample-period S     one metrics row per S simulated seconds (5)\n"
+         "  --camera-rate HZ      RGB-D frames fused per simulated second (10)\n"
+         "  --semantic-period S   semantic map update period (1)\n"
+         "  --start-clearance M   the robot starts M from any obstacle (1)\n"
+         "  --model FILE          the semantic network (the shipped semnet_v1.onnx)\n"
+         "execution:\n"
+         "  --out DIR             output folder (asu_bench_results); complete runs in it are\n"
+         "                        not run again\n"
+         "  --jobs N              runs in parallel, one process each (1)\n"
+         "  --shard i/n           only runs k with k mod n = i-1 (spread a sweep over machines)\n"
+         "  --no-report           runs only; no metrics.csv, summary.json, report.md, plots\n";
 }
 
 Status ParseBenchArgs(const std::vector<std::string>& args, BenchOptions* o) {
@@ -289,13 +306,11 @@ std::vector<RunSpec> ShardRuns(const BenchOptions& o) {
 }
 
 nlohmann::json OptionsJson(const BenchOptions& o) {
-  nlohmann::json methods = nlohmann::json::array();
-  for (Method m : o.methods) methods.push_back(MethodName(m));
-  return {{"scenes", o.scenes},
-          {"seed", o.seed},
+  // Not the scene count, the files or the methods: they choose which runs a sweep has, not how a
+  // run goes (a 2-scene sweep's runs are the first runs of the 20-scene one).
+  return {{"seed", o.seed},
           {"min_area_m2", o.min_area_m2},
           {"max_area_m2", o.max_area_m2},
-          {"methods", methods},
           {"max_sim_time_s", o.max_sim_time_s},
           {"sample_period_s", o.sample_period_s},
           {"camera_rate_hz", o.camera_rate_hz},

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Tests of scripts/bench_report.py on hand-made run files (2 generated scenes, 1 file scene, all 6
-methods, a few rows each) whose answers are computed by hand below.
+"""Tests of scripts/bench_report.py (with its modules bench_runs.py, bench_plots.py) on hand-made
+run files (2 generated scenes, 1 file scene, all 6 methods, a few rows each) whose answers are
+computed by hand below.
 
   python3 src/asu_bench/test/bench_report_test.py
 """
@@ -24,13 +25,16 @@ except ImportError:  # a pyenv python first in PATH: Debian's python3 has numpy 
         os.execv("/usr/bin/python3", ["/usr/bin/python3", os.path.abspath(__file__)] + sys.argv[1:])
     raise
 
-SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts",
-                      "bench_report.py")
-spec = importlib.util.spec_from_file_location("bench_report", SCRIPT)
+SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts")
+spec = importlib.util.spec_from_file_location("bench_report",
+                                              os.path.join(SCRIPTS, "bench_report.py"))
 br = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(br)
+spec.loader.exec_module(br)  # puts scripts/ first in sys.path: its modules bench_runs, bench_plots
+import bench_plots  # noqa: E402
+import bench_runs  # noqa: E402
 
-OPTIONS = {"seed": 1, "scenes": 2, "camera_rate_hz": 30.0, "semantic_period_s": 1.0,
+# As the runner writes them: no "scenes" or "methods" (they choose the runs, not how a run goes).
+OPTIONS = {"seed": 1, "camera_rate_hz": 30.0, "semantic_period_s": 1.0,
            "max_sim_time_s": 900.0, "sample_period_s": 10.0, "start_clearance_m": 0.5,
            "model": "semnet_v1.onnx"}
 # scene -> (kind, gt voxels, floor area m2, objects)
@@ -57,18 +61,18 @@ ROWS = {
                      (40, 20, 2000, 1800, 19)],
         "fixed_forward": [Z, (10, 4, 600, 400, 3), (20, 8, 1000, 800, 6)],
     },
-    "bookstore": dict({m: [Z, (10, 5, 300, 200, 2)] for m in br.METHODS},
+    "bookstore": dict({m: [Z, (10, 5, 300, 200, 2)] for m in bench_runs.METHODS},
                       ours=[Z, (10, 50, 400, 40, 1)]),  # bad, but not part of the targets
 }
 REPLAN = {"house_s2": [10.0, 30.0, 20.0], "house_s10": [40.0, 50.0], "bookstore": [1000.0, 1000.0]}
-EXPECTED = ["%s__%s" % (s, m) for s in SCENES for m in br.METHODS]
+EXPECTED = ["%s__%s" % (s, m) for s in SCENES for m in bench_runs.METHODS]
 
 
 def write_run(runs_dir, scene, method, rows=None, wall=0.0, options=None, expected=None):
     """Writes <scene>__<method>.csv/.json; wall shifts every wall-clock value."""
     kind, gt, area, objects = SCENES[scene]
     rows = ROWS[scene][method] if rows is None else rows
-    lines = [",".join(br.HEADER)]
+    lines = [",".join(bench_runs.HEADER)]
     for i, (t, d, obs, corr, objs) in enumerate(rows):
         wait = 0.5 * i + wall
         ms = [str(float(k * 10 * i + wall)) for k in range(1, 6)] + [str(1000.0 * wait)]
@@ -100,7 +104,7 @@ def write_run(runs_dir, scene, method, rows=None, wall=0.0, options=None, expect
 def write_all(directory, skip=(), only_scenes=None, **kwargs):
     for scene in SCENES:
         if only_scenes is None or scene in only_scenes:
-            for method in br.METHODS:
+            for method in bench_runs.METHODS:
                 if "%s__%s" % (scene, method) not in skip:
                     write_run(os.path.join(directory, "runs"), scene, method, **kwargs)
 
@@ -176,7 +180,7 @@ class BenchReportTest(unittest.TestCase):
         self.assertEqual(s["scenes"], {"generated": 2, "file": 1})
         self.assertEqual(s["options"], OPTIONS)
         pm = s["per_method"]
-        self.assertEqual(list(pm), sorted(br.METHODS))  # sorted keys in the file
+        self.assertEqual(list(pm), sorted(bench_runs.METHODS))  # sorted keys in the file
         self.assertEqual(pm["nearest_frontier"]["reached"], 1)
         self.assertAlmostEqual(pm["ours"]["distance_m"], 11.0)
         self.assertAlmostEqual(pm["ours"]["objects_identified_fraction"], (9 / 10 + 18 / 20) / 2)
@@ -185,10 +189,10 @@ class BenchReportTest(unittest.TestCase):
     def test_metrics_sorted_and_verbatim(self):
         with open(os.path.join(self.all_dir, "metrics.csv")) as f:
             lines = f.read().splitlines()
-        self.assertEqual(lines[0], ",".join(br.HEADER))
+        self.assertEqual(lines[0], ",".join(bench_runs.HEADER))
         expected = []
         for scene in ("house_s2", "house_s10", "bookstore"):  # generated first, natural order
-            for method in br.METHODS:
+            for method in bench_runs.METHODS:
                 with open(os.path.join(self.all_dir, "runs", "%s__%s.csv" % (scene, method))) as f:
                     expected += f.read().splitlines()[1:]
         self.assertEqual(lines[1:], expected)
@@ -201,7 +205,7 @@ class BenchReportTest(unittest.TestCase):
                      "asu_bench --scenes 2 --seed 1 --out shard0",
                      "(plots/fig7_field_vs_dijkstra.png)"):
             self.assertIn(text, report)
-        for name, *_ in br.FIGURES:
+        for name, *_ in bench_plots.FIGURES:
             with open(os.path.join(self.all_dir, "plots", name), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
@@ -218,7 +222,7 @@ class BenchReportTest(unittest.TestCase):
         self.assertEqual(run_report(one, one), (0, ""))
         self.assertEqual(run_report(a, a, b), (0, ""))  # OUT_DIR = an input
         names = ["metrics.csv", "summary.json", "report.md"] + \
-            [os.path.join("plots", n) for n, *_ in br.FIGURES] + \
+            [os.path.join("plots", n) for n, *_ in bench_plots.FIGURES] + \
             [os.path.join("runs", n) for n in sorted(os.listdir(os.path.join(one, "runs")))]
         for other in (merged, a):
             match, mismatch, errors = filecmp.cmpfiles(one, other, names, shallow=False)
@@ -238,7 +242,7 @@ class BenchReportTest(unittest.TestCase):
         for key in ("distance_ratio_vs_dijkstra", "combined_vs_best_single"):
             self.assertEqual((s[key], s["targets"][key]["pass"]), (None, False))
         self.assertAlmostEqual(s["meters_per_m2"], 0.2)
-        for name, *_ in br.FIGURES:
+        for name, *_ in bench_plots.FIGURES:
             self.assertTrue(os.path.isfile(os.path.join(d, "plots", name)))
 
     def test_conflicting_duplicate(self):
@@ -294,7 +298,7 @@ class BenchReportTest(unittest.TestCase):
         with open(path) as f:
             lines = f.read().splitlines()
         fields = lines[2].split(",")
-        fields[br.HEADER.index("distance_m")] = "abc"
+        fields[bench_runs.HEADER.index("distance_m")] = "abc"
         lines[2] = ",".join(fields)
         with open(path, "w") as f:
             f.write("\n".join(lines) + "\n")

@@ -176,7 +176,9 @@ TEST(BenchRun, TinyRoomRunHasConsistentMetricsAndIsDeterministic) {
                                                static_cast<double>(r.score.observed_voxels));
     }
     EXPECT_NEAR(r.loop.entropy_nats, r.loop.semantic_entropy_nats + 0.3 * r.loop.geometric_entropy_nats, 1e-6);
-    if (i > 0) EXPECT_GE(r.loop.distance_m, first.rows[i - 1].loop.distance_m);
+    if (i > 0) {
+      EXPECT_GE(r.loop.distance_m, first.rows[i - 1].loop.distance_m);
+    }
   }
   EXPECT_EQ(first.rows[0].score.observed_voxels, 0u);
   EXPECT_EQ(first.rows[0].loop.distance_m, 0.0);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -26,6 +27,9 @@ namespace {
 using namespace asu;
 using namespace asu::bench;
 namespace fs = std::filesystem;
+
+volatile std::sig_atomic_t g_stop = 0;  // SIGINT / SIGTERM: stop the workers, keep finished runs
+void OnStopSignal(int) { g_stop = 1; }
 
 std::string ProgressPath(const BenchOptions& o, const std::string& run_id) {
   return (fs::path(o.out_dir) / ".progress" / run_id).string();
@@ -103,14 +107,24 @@ int RunReport(const std::string& out_dir, const std::vector<std::string>& inputs
   return (rc == 0) ? 0 : 1;
 }
 
-// Runs the child processes of --jobs; returns the number of failed runs.
+// Runs the child processes of --jobs; returns the number of failed runs, -1 when stopped by
+// SIGINT or SIGTERM (the workers are stopped too; complete runs stay).
 int RunParallel(const BenchOptions& o, const std::vector<RunSpec>& todo, ProgressBar* bar,
                 const std::vector<std::string>& argv) {
   std::map<pid_t, RunSpec> children;
   std::size_t next = 0;
   int failures = 0;
   fs::create_directories(fs::path(o.out_dir) / ".progress");
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
   while (next < todo.size() || !children.empty()) {
+    if (g_stop) {
+      for (const auto& [pid, run] : children) kill(pid, SIGTERM);
+      for (const auto& [pid, run] : children) waitpid(pid, nullptr, 0);
+      std::fprintf(stderr, "\nasu_bench: stopped; the complete runs are kept in %s (run the same"
+                   " command again to continue)\n", o.out_dir.c_str());
+      return -1;
+    }
     while (next < todo.size() && static_cast<int>(children.size()) < o.jobs) {
       const RunSpec& run = todo[next++];
       std::vector<std::string> args = argv;
@@ -191,6 +205,7 @@ int Sweep(BenchOptions o, const std::vector<std::string>& argv) {
   int failures = 0;
   if (o.jobs > 1) {
     failures = RunParallel(o, todo, &bar, argv);
+    if (failures < 0) return 130;
   } else {
     for (const RunSpec& run : todo) {
       std::map<std::string, double> running{{run.id(), 0.0}};

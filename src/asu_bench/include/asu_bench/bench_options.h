@@ -62,7 +62,8 @@ std::string BenchUsage();
 std::vector<SceneSpec> SceneSet(const BenchOptions& options);    // generated first, then files
 std::vector<RunSpec> AllRuns(const BenchOptions& options);       // scene-major, method order
 std::vector<RunSpec> ShardRuns(const BenchOptions& options);     // this shard's share of AllRuns
-// What every run of one sweep must share (written to each run file; the report checks it).
+// What every run of one sweep must share (written to each run file; the report checks it; a
+// complete run with the same options is not run again).
 nlohmann::json OptionsJson(const BenchOptions& options);
 
 }  // namespace asu::bench
