@@ -232,8 +232,9 @@ def write_report(summary, plots, path):
     out.append("Ours did not reach the 90%% level in: %s." % (
         ", ".join(summary["ours_not_reached_scenes"]) or "none"))
     missing = summary["missing_runs"]
-    out += ["", "Missing runs (%d)%s" % (len(missing),
-                                         ": " + ", ".join(missing) if missing else ".")]
+    shown = ", ".join(missing[:12]) + (", ... (all of them in summary.json)" if len(missing) > 12
+                                         else "")
+    out += ["", "Missing runs (%d)%s" % (len(missing), ": " + shown if missing else ".")]
     out += ["", "## Averages over the %d generated scenes (paper Table 2, Figures 4, 5, 7)" % n_gen,
             ""] + table(summary["per_method"].items(), True)
     for kind, title in (("generated", "Generated scenes"),
