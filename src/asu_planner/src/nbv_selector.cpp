@@ -39,6 +39,9 @@ Status NbvConfig::validate() const {
   if (!std::isfinite(min_frontier_voxels) || min_frontier_voxels < 0.0) {
     return Bad("min_frontier_voxels", "must be >= 0");
   }
+  if (!(min_frontier_fraction >= 0.0 && min_frontier_fraction <= 1.0)) {
+    return Bad("min_frontier_fraction", "must be in [0, 1]");
+  }
   if (!std::isfinite(blacklist_radius_m) || blacklist_radius_m < 0.0) {
     return Bad("blacklist_radius_m", "must be >= 0 m");
   }
@@ -85,6 +88,12 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
   // best, so ties go to the first in that order: deterministic, whatever the field's storage.
   std::optional<ViewCandidate> best;
   double best_frontier = -std::numeric_limits<double>::infinity();  // nearest_frontier: best V
+  struct FrontierView {
+    PositionIndex position;
+    int bin;
+    double v, s, d;
+  };
+  std::vector<FrontierView> frontier_views;  // nearest_frontier: each position's best bin
   for (const PositionIndex& p : positions) {
     const Eigen::Vector2d xy = field.centerOf(p);
     if (isBlacklisted(xy)) {
@@ -122,9 +131,18 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
       if (vb > v || (vb == v && sb > s)) bin = b, v = vb, s = sb;
     }
     best_frontier = std::max(best_frontier, v);
-    if (v < config_.min_frontier_voxels) continue;
-    if (!best || d < best->travel_distance_m || (d == best->travel_distance_m && s > best->score)) {
-      best = MakeCandidate(field, p, bin, s, d);
+    frontier_views.push_back({p, bin, v, s, d});
+  }
+  // The nearest view onto a frontier worth the trip: at least min_frontier_voxels and
+  // min_frontier_fraction of the best one's (scraps the camera cannot clear, such as frontier
+  // voxels under furniture, would otherwise hold the robot in place, view after view).
+  const double frontier_needed =
+      std::max(config_.min_frontier_voxels, config_.min_frontier_fraction * best_frontier);
+  for (const FrontierView& f : frontier_views) {
+    if (f.v < frontier_needed) continue;
+    if (!best || f.d < best->travel_distance_m ||
+        (f.d == best->travel_distance_m && f.s > best->score)) {
+      best = MakeCandidate(field, f.position, f.bin, f.s, f.d);
     }
   }
 

@@ -96,7 +96,9 @@ TEST(ExplorationPlanner, EveryBaselineRuns) {
         EXPECT_TRUE(r.planned) << what << ": " << PlannerStateName(p.state()) << " "
                                << p.status().reason;
         EXPECT_GE(p.plan().poses.size(), 2u) << what;
-        if (camera == CameraMode::kFixedForward) EXPECT_NEAR(pan, 0.0, 1e-9) << what;
+        if (camera == CameraMode::kFixedForward) {
+          EXPECT_NEAR(pan, 0.0, 1e-9) << what;
+        }
       }
     }
   }

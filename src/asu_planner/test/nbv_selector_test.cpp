@@ -132,6 +132,7 @@ TEST(NbvSelector, NearestFrontierPicksTheNearestFrontierView) {
   NbvConfig config;
   config.strategy = NbvStrategy::kNearestFrontier;
   config.min_frontier_voxels = 5.0;
+  config.min_frontier_fraction = 0.0;
   const NbvResult r = NbvSelector(config).select(field, travel, s.robot);
   ASSERT_TRUE(r.best) << r.reason;
   // No position with V >= 5 in some bin is nearer; the chosen bin has the position's most V.
@@ -154,6 +155,26 @@ TEST(NbvSelector, NearestFrontierPicksTheNearestFrontierView) {
   EXPECT_FALSE(none.best);
   EXPECT_NE(none.reason.find("min_frontier_voxels"), std::string::npos) << none.reason;
   EXPECT_NE(none.reason.find("best 9"), std::string::npos) << none.reason;
+}
+
+TEST(NbvSelector, NearestFrontierSkipsScrapsWhileABigFrontierIsLeft) {
+  Strip s(MovementForm::kMultiply);
+  s.info.setGeometry(CellIndex(16, 1, 5), 20, 0, 6, 0.f);    // 6 frontier voxels at x = 3.3 m
+  s.info.setGeometry(CellIndex(36, 1, 5), 20, 0, 200, 0.f);  // 200 at x = 7.3 m
+  const ViewScoringField field = s.field();
+  const TravelDistanceMap travel = s.travel();
+  NbvConfig config;
+  config.strategy = NbvStrategy::kNearestFrontier;
+  config.min_frontier_voxels = 5.0;
+  config.min_frontier_fraction = 0.1;  // V >= 20 while the big frontier is in view
+  const NbvResult r = NbvSelector(config).select(field, travel, s.robot);
+  ASSERT_TRUE(r.best) << r.reason;
+  EXPECT_GE(field.frontierVisibility(r.best->position, r.best->bin), 20.0);
+  EXPECT_GT(r.best->x_m, 5.0);  // the big frontier, beyond the scraps
+  config.min_frontier_fraction = 0.0;
+  const NbvResult near = NbvSelector(config).select(field, travel, s.robot);
+  ASSERT_TRUE(near.best);
+  EXPECT_LT(near.best->x_m, 5.0);
 }
 
 TEST(NbvSelector, ExcludedViewsAreNotChosenAgain) {

@@ -1,7 +1,8 @@
 // Next best view: NBV = argmax over safe views of F (view_scoring_field.h), among views whose
 // position the robot can reach (TravelDistanceMap) and that are not blacklisted. The
 // nearest_frontier baseline instead takes the reachable safe view with frontier visibility
-// V >= min_frontier_voxels nearest to the robot (classic frontier exploration, Yamauchi 1997),
+// V >= max(min_frontier_voxels, min_frontier_fraction x the best V) nearest to the robot (classic
+// frontier exploration, Yamauchi 1997, which also ignores frontier regions too small to matter),
 // the azimuth with most frontier voxels at that position.
 #pragma once
 
@@ -21,6 +22,7 @@ struct NbvConfig {
   NbvStrategy strategy = NbvStrategy::kField;
   double min_view_score = 1.0;       // F below this is "no view with positive score"
   double min_frontier_voxels = 4.0;  // nearest_frontier: V at least this
+  double min_frontier_fraction = 0.1;  // nearest_frontier: and at least this share of the best V
   double blacklist_radius_m = 0.6;   // a blacklisted target removes views this close
   double min_goal_distance_m = 0.0;  // views nearer than this to the robot are skipped (0 = none)
   Status validate() const;
