@@ -113,8 +113,10 @@ def analyse(runs):
                 for s in generated if all(m in scenes[s] for m in ("ours",) + others)]
 
     def ratio_vs(base):
+        # Scenes where both reached the level: a baseline that gave up below it (done or stuck
+        # early) has no distance to it, and its final distance would make it look shorter.
         pairs = [(o["distance_to_90_m"], b[0]["distance_to_90_m"])
-                 for o, b, _ in ours_and(base) if o["reached"]]
+                 for o, b, _ in ours_and(base) if o["reached"] and b[0]["reached"]]
         den = math.fsum(b for _, b in pairs)
         return (math.fsum(a for a, _ in pairs) / den if pairs and den > 0 else None), len(pairs)
 
@@ -144,6 +146,9 @@ def analyse(runs):
     summary.update({
         "targets": targets, "per_method": per_method, "per_scene": per_scene,
         "ours_not_reached_scenes": [s for o, _, s in ours if not o["reached"]],
+        "baseline_not_reached_scenes": {
+            base: [s for _, b, s in ours_and(base) if not b[0]["reached"]]
+            for base in ("dijkstra", "nearest_frontier")},
         "scenes": {k: sum(v["kind"] == k for v in per_scene.values()) for k in SCENE_KINDS},
         "missing_runs": sorted((e for e in expected if e not in present), key=run_id_key),
         "command": sorted({r.meta["command"] for r in runs}), "options": options})
@@ -227,10 +232,13 @@ def write_report(summary, plots, path):
     out += ["", "The 90% level of a scene is 0.9 x the most correctly labelled voxels any method "
             "reached there; a run that never reaches it counts its final distance and time "
             "(lower bounds, marked ≥). The distance ratios are ratios of means over the scenes "
-            "where ours reached the level and both runs exist. NBV ms: wall-clock time of one "
+            "where both ours and the baseline reached the level. NBV ms: wall-clock time of one "
             "replanning (field update + NBV + A*).", ""]
     out.append("Ours did not reach the 90%% level in: %s." % (
         ", ".join(summary["ours_not_reached_scenes"]) or "none"))
+    for base, where in sorted(summary["baseline_not_reached_scenes"].items()):
+        out.append("%s did not reach it (left out of its ratio) in: %s." % (
+            base, ", ".join(where) or "none"))
     missing = summary["missing_runs"]
     shown = ", ".join(missing[:12]) + (", ... (all of them in summary.json)" if len(missing) > 12
                                          else "")

@@ -158,14 +158,17 @@ class BenchReportTest(unittest.TestCase):
         self.assertAlmostEqual(s["per_scene"]["house_s10"]["c_star_correct_voxels"], 1800)
         # time_s = sim time + 0.5 s per sample: ours house_s2 at 20.5+... -> 21 + 0.55*10.5
         self.assertAlmostEqual(d2["ours"]["time_to_90_s"], 21.0 + 0.55 * 10.5)
-        # Ratios of means: (8.2 + 164/15) / (164/15 + 15) = 287/389; vs NF (287/15) / (15 + 612/35).
+        # Ratios of means over the scenes both reached: (8.2 + 164/15) / (164/15 + 15) = 287/389;
+        # vs NF only house_s10 (NF never reached house_s2's level): (164/15) / (612/35).
         self.assertAlmostEqual(s["distance_ratio_vs_dijkstra"], 287 / 389)
-        self.assertAlmostEqual(s["distance_ratio_vs_nearest_frontier"],
-                               (287 / 15) / (15 + 612 / 35))
+        self.assertAlmostEqual(s["distance_ratio_vs_nearest_frontier"], (164 / 15) / (612 / 35))
+        self.assertEqual(s["baseline_not_reached_scenes"],
+                         {"dijkstra": [], "nearest_frontier": ["house_s2"]})
         self.assertEqual(t["distance_ratio_vs_dijkstra"],
                          {"value": 287 / 389, "limit": 0.85, "op": "<=", "pass": True,
                           "scenes": 2})
         self.assertTrue(t["distance_ratio_vs_nearest_frontier"]["pass"])
+        self.assertEqual(t["distance_ratio_vs_nearest_frontier"]["scenes"], 1)
         # Accuracy: (900/1000 + 1700/1900) / 2; the bookstore's 0.1 is not part of it.
         self.assertAlmostEqual(s["final_voxel_accuracy"], (0.9 + 1700 / 1900) / 2)
         self.assertTrue(t["final_voxel_accuracy"]["pass"])
