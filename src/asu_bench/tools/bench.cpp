@@ -226,7 +226,7 @@ int Sweep(BenchOptions o, const std::vector<std::string>& argv) {
   bar.print({}, true);
   bar.end();
   std::error_code ec;
-  fs::remove_all(fs::path(o.out_dir) / ".progress", ec);
+  fs::remove(fs::path(o.out_dir) / ".progress", ec);  // when empty: another sweep may share --out
   if (o.plots && RunReport(o.out_dir, {o.out_dir}) != 0) {
     std::fprintf(stderr, "asu_bench: the report failed\n");
     return 1;
