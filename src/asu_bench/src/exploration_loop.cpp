@@ -96,7 +96,7 @@ void ExplorationLoop::pushSemantics() {
   }
   times_.semantic_ms += w.elapsedMs();
   w.restart();
-  updated_semantic_.insert(updated_semantic_.end(), updated.begin(), updated.end());
+  updated_semantic_.insert(updated.begin(), updated.end());
   for (const BlockIndex& b : updated) {
     const semantic::SemanticBlock* block = semantic_->findBlock(b);
     if (!block) {
@@ -118,10 +118,9 @@ void ExplorationLoop::pushSemantics() {
 }
 
 std::vector<BlockIndex> ExplorationLoop::takeUpdatedSemanticBlocks() {
-  std::vector<BlockIndex> out;
-  out.swap(updated_semantic_);
+  std::vector<BlockIndex> out(updated_semantic_.begin(), updated_semantic_.end());
+  updated_semantic_.clear();
   std::sort(out.begin(), out.end(), fusion::BlockIndexLess());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "asu_bench/exploration_loop.h"
+#include "asu_bench/run_metrics.h"
 #include "asu_core/timing.h"
 #include "asu_semantic/semantic_model.h"
-#include "asu_sim/coverage_eval.h"
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/navigability.h"
 #include "asu_sim/observable_surface.h"
@@ -23,15 +23,9 @@ namespace {
 using namespace asu;
 
 sim::CoverageScore Score(const bench::ExplorationLoop& loop, const sim::GroundTruthGrid& gt) {
-  sim::CoverageEvaluator eval(gt, sim::CoverageConfig());
-  if (const semantic::SemanticMap* map = loop.semanticMap()) {
-    for (const auto& [index, block] : map->blocks()) {
-      sim::CoverageEvaluator::BlockLabels labels;
-      for (std::size_t i = 0; i < block.numVoxels(); ++i) labels.emplace_back(block.voxels[i], block.label[i]);
-      (void)eval.setBlock(index, labels);
-    }
-  }
-  return eval.score();
+  bench::LabelTracker labels(gt, sim::CoverageConfig());
+  if (const semantic::SemanticMap* map = loop.semanticMap()) labels.update(*map, map->blockIndices());
+  return labels.score();
 }
 
 int Usage() {

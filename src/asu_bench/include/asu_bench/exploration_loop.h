@@ -8,9 +8,11 @@
 #pragma once
 
 #include <memory>
+#include <unordered_set>
 #include <vector>
 
 #include "asu_core/status.h"
+#include "asu_core/voxel_grid.h"
 #include "asu_fusion/tsdf_integrator.h"
 #include "asu_fusion/tsdf_volume.h"
 #include "asu_occupancy/occupancy_map.h"
@@ -90,7 +92,8 @@ class ExplorationLoop {
   std::vector<std::string> errors_;
   std::vector<double> replan_ms_;
   double planning_wait_ms_ = 0.0;
-  std::vector<BlockIndex> updated_semantic_;
+  // A set: bounded by the map's size whether or not anybody takes it.
+  std::unordered_set<BlockIndex, IndexHash> updated_semantic_;
 };
 
 }  // namespace asu::bench
