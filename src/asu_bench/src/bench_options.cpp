@@ -153,6 +153,9 @@ Status BenchOptions::validate() const {
   if (!(semantic_period_s > 0.0 && semantic_period_s <= 60.0)) {
     return Status::Error("--semantic-period must be in (0, 60] s");
   }
+  if (!(relabel_min_input_change >= 0.0 && relabel_min_input_change < 1.0)) {
+    return Status::Error("--relabel-min-change must be in [0, 1)");
+  }
   if (!(start_clearance_m >= 0.0 && start_clearance_m <= 5.0)) {
     return Status::Error("--start-clearance must be in [0, 5] m");
   }
@@ -188,6 +191,8 @@ std::string BenchUsage() {
          "  --sample-period S     one metrics row per S simulated seconds (5)\n"
          "  --camera-rate HZ      RGB-D frames fused per simulated second (10)\n"
          "  --semantic-period S   semantic map update period (1)\n"
+         "  --relabel-min-change X  the semantic map's change gate (0.1, the node's\n"
+         "                        ~relabel_min_input_change; 0: every change re-labels)\n"
          "  --start-clearance M   the robot starts M from any obstacle (1)\n"
          "  --model FILE          the semantic network (the shipped semnet_v1.onnx)\n"
          "execution:\n"
@@ -212,6 +217,7 @@ Status ParseBenchArgs(const std::vector<std::string>& args, BenchOptions* o) {
     static const char* kValued[] = {"--scenes", "--seed", "--min-area", "--max-area", "--scene",
                                     "--methods", "--max-sim-time", "--sample-period",
                                     "--camera-rate", "--semantic-period", "--start-clearance",
+                                    "--relabel-min-change",
                                     "--model", "--out", "--jobs", "--run", "--shard"};
     bool known = false;
     for (const char* name : kValued) known |= k == name;
@@ -244,6 +250,8 @@ Status ParseBenchArgs(const std::vector<std::string>& args, BenchOptions* o) {
       if ((s = ParseNumber(k, v, &d)).ok()) o->camera_rate_hz = d;
     } else if (k == "--semantic-period") {
       if ((s = ParseNumber(k, v, &d)).ok()) o->semantic_period_s = d;
+    } else if (k == "--relabel-min-change") {
+      if ((s = ParseNumber(k, v, &d)).ok()) o->relabel_min_input_change = d;
     } else if (k == "--start-clearance") {
       if ((s = ParseNumber(k, v, &d)).ok()) o->start_clearance_m = d;
     } else if (k == "--model") {
@@ -315,6 +323,7 @@ nlohmann::json OptionsJson(const BenchOptions& o) {
           {"sample_period_s", o.sample_period_s},
           {"camera_rate_hz", o.camera_rate_hz},
           {"semantic_period_s", o.semantic_period_s},
+          {"relabel_min_input_change", o.relabel_min_input_change},
           {"start_clearance_m", o.start_clearance_m},
           {"model", std::filesystem::path(o.model_path).filename().string()}};
 }

@@ -35,6 +35,7 @@ LoopConfig LoopConfigFor(const RunSpec& run, const BenchOptions& o) {
   c.sim.camera_rate_hz = o.camera_rate_hz;
   c.sim.render.noise.seed = run.scene.generated ? run.scene.seed : o.seed;
   c.semantic_period_s = o.semantic_period_s;
+  c.semantic_map.relabel_min_input_change = o.relabel_min_input_change;
   c.planner = PlannerConfigFor(run.method, planner::ExplorationConfig());
   return c;
 }

@@ -14,6 +14,9 @@ Status LoopConfig::validate() const {
   if (Status s = tsdf.validate(); !s.ok()) return s;
   if (Status s = occupancy.validate(); !s.ok()) return s;
   if (Status s = planner.validate(); !s.ok()) return s;
+  if (Status s = semantic_map.validate(); !s.ok()) {
+    return Status::Error("LoopConfig.semantic_map." + s.message());
+  }
   if (!(physics_dt_s >= sim.robot.physics_step_s && physics_dt_s <= 0.1)) {
     return Status::Error("LoopConfig.physics_dt_s must be in [physics_step_s, 0.1]");
   }
@@ -32,7 +35,7 @@ ExplorationLoop::ExplorationLoop(sim::Scene scene, const LoopConfig& config,
       planner_(config.planner) {
   if (model && config.semantic_period_s > 0.0) {
     semantic_ = std::make_unique<semantic::SemanticMap>(std::move(model),
-                                                        semantic::SemanticMapConfig());
+                                                        config.semantic_map);
   }
   last_pose_ = sim_.robot().pose();
   next_map_s_ = next_semantic_s_ = next_control_s_ = sim_.timeS();
@@ -86,7 +89,7 @@ void ExplorationLoop::pushSemantics() {
   std::sort(changed_blocks_.begin(), changed_blocks_.end(), fusion::BlockIndexLess());
   changed_blocks_.erase(std::unique(changed_blocks_.begin(), changed_blocks_.end()),
                         changed_blocks_.end());
-  semantic_->markChanged(changed_blocks_);
+  semantic_->markChanged(volume_, changed_blocks_);
   changed_blocks_.clear();
   semantic::SemanticUpdateStats stats;
   std::vector<BlockIndex> updated;

@@ -65,26 +65,91 @@ void StoreBlock(const fusion::TsdfVolume& volume, const fusion::TsdfBlock& tsdf,
 
 }  // namespace
 
-Status SemanticMapConfig::validate() const { return Status::Ok(); }
+Status SemanticMapConfig::validate() const {
+  if (!(relabel_min_input_change >= 0.0 && relabel_min_input_change < 1.0)) {
+    return Status::Error("relabel_min_input_change must be in [0, 1) (got " +
+                         std::to_string(relabel_min_input_change) + ")");
+  }
+  return Status::Ok();
+}
 
 SemanticMap::SemanticMap(std::shared_ptr<SemanticModel> model, const SemanticMapConfig& config)
     : model_(std::move(model)), config_(config) {}
 
+void SemanticMap::markNeighbourhood(const BlockIndex& b) {
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) dirty_.insert(b + BlockIndex(dx, dy, dz));
+}
+
 void SemanticMap::markChanged(const std::vector<BlockIndex>& changed) {
-  for (const BlockIndex& b : changed)
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) dirty_.insert(b + BlockIndex(dx, dy, dz));
+  for (const BlockIndex& b : changed) markNeighbourhood(b);
+}
+
+bool SemanticMap::changedBeyondGate(const fusion::TsdfVolume& volume,
+                                    const fusion::TsdfBlock* block) const {
+  auto it = snapshots_.find(block->index);
+  if (it == snapshots_.end()) return true;
+  const InputSnapshot& snap = it->second;
+  if (snap.tsdf_m.size() != block->tsdf_m.size()) return true;
+  const float max_tsdf_m = static_cast<float>(config_.relabel_min_input_change *
+                                              volume.config().truncation_distance_m);
+  const int max_rgb = static_cast<int>(config_.relabel_min_input_change * 255.0);
+  for (std::size_t v = 0; v < block->tsdf_m.size(); ++v) {
+    const float w = block->weight[v], d = block->tsdf_m[v], ref = snap.tsdf_m[v];
+    if (!std::isfinite(w) || !std::isfinite(d)) return true;  // update() reports it
+    const bool observed = w > 0.0f;
+    if (observed != !std::isnan(ref)) return true;
+    if (!observed) continue;
+    if (std::fabs(d - ref) > max_tsdf_m) return true;
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(block->rgb[3 * v + c]) - int(snap.rgb[3 * v + c])) > max_rgb) return true;
+  }
+  return false;
+}
+
+void SemanticMap::takeSnapshot(const fusion::TsdfBlock& block) {
+  InputSnapshot& snap = snapshots_[block.index];
+  snap.tsdf_m.resize(block.tsdf_m.size());
+  for (std::size_t v = 0; v < block.tsdf_m.size(); ++v)
+    snap.tsdf_m[v] = block.weight[v] > 0.0f ? block.tsdf_m[v] : std::nanf("");
+  snap.rgb = block.rgb;
+}
+
+void SemanticMap::markChanged(const fusion::TsdfVolume& volume,
+                              const std::vector<BlockIndex>& changed) {
+  if (config_.relabel_min_input_change <= 0.0) {
+    markChanged(changed);
+    return;
+  }
+  for (const BlockIndex& b : changed) {
+    const fusion::TsdfBlock* block = volume.findBlock(b);
+    if (!block) {
+      snapshots_.erase(b);
+      markNeighbourhood(b);
+    } else if (changedBeyondGate(volume, block)) {
+      takeSnapshot(*block);
+      markNeighbourhood(b);
+    } else {
+      ++changes_gated_;
+    }
+  }
 }
 
 void SemanticMap::markAll(const fusion::TsdfVolume& volume) {
   for (const auto& kv : volume.blocks()) dirty_.insert(kv.first);
   for (const auto& kv : blocks_) dirty_.insert(kv.first);
+  if (config_.relabel_min_input_change > 0.0) {
+    snapshots_.clear();
+    for (const auto& kv : volume.blocks()) takeSnapshot(*kv.second);
+  }
 }
 
 void SemanticMap::clear() {
   blocks_.clear();
   dirty_.clear();
+  snapshots_.clear();
+  changes_gated_ = 0;
   surface_voxels_ = 0;
   total_entropy_ = 0.0;
 }
@@ -178,6 +243,8 @@ Status SemanticMap::update(const fusion::TsdfVolume& volume, SemanticUpdateStats
   st.blocks_recomputed = work.size();
   st.blocks_reused = blocks_.size() - std::min(blocks_.size(), work.size());
   st.blocks_pending = dirty_.size();
+  st.changes_gated = changes_gated_;
+  changes_gated_ = 0;
   st.surface_voxels = surface_voxels_;
   st.total_ms = total.elapsedMs();
   if (stats) *stats = st;

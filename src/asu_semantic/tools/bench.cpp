@@ -85,7 +85,9 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
   const fusion::TsdfVolume& volume = survey.volume;
   const sim::GroundTruthGrid gt = sim::ComputeGroundTruth(bs.scene, volume.config().voxel_size_m);
   const GroundTruthLookup lookup(gt);
-  SemanticMap map(model, SemanticMapConfig());
+  SemanticMapConfig map_config;
+  map_config.relabel_min_input_change = opt.relabel_min_input_change;
+  SemanticMap map(model, map_config);
   IncrementalMapConfusion scored;  // the current map's confusion
   ConfusionMatrix online;          // pooled over this house's updates
   std::vector<BlockIndex> changed, updated;
@@ -100,7 +102,7 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
     if (++since_update < opt.update_every && i + 1 < opt.frames) continue;
     std::sort(changed.begin(), changed.end(), fusion::BlockIndexLess());
     changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-    map.markChanged(changed);
+    map.markChanged(volume, changed);
     SemanticUpdateStats st;
     if (Status s = map.update(volume, &st, &updated); !s.ok()) {
       return Status::Error(where + "update: " + s.message());
@@ -120,7 +122,8 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
   figures->update_ms_per_frame.insert(figures->update_ms_per_frame.end(), per_frame_ms.begin(),
                                       per_frame_ms.end());
 
-  // Fully scanned: the map after the last update (equal to a full recompute, semantic_map.h).
+  // Fully scanned: the map after the last update (equal to a full recompute when the change gate
+  // is off, semantic_map.h).
   Stopwatch ew;
   ConfusionMatrix cm;
   std::vector<ObservedTarget> targets;
@@ -254,8 +257,10 @@ void RunBookstore(const BenchOptions& opt, const std::shared_ptr<SemanticModel>&
 }
 
 void PrintSummary(const BenchOptions& opt, const BenchFigures& f, double seconds) {
-  std::printf("\n%zu test houses, %d frames each, update every %d frames, %d OpenCV threads:\n",
-              opt.seeds.size(), opt.frames, opt.update_every, opt.threads);
+  std::printf("\n%zu test houses, %d frames each, update every %d frames, %d OpenCV threads, "
+              "change gate %.3f:\n",
+              opt.seeds.size(), opt.frames, opt.update_every, opt.threads,
+              opt.relabel_min_input_change);
   std::printf(
       "  online: %.2f ms/frame (median), update %.1f ms median, %.1f ms p95, %.0f blocks mean; "
       "accuracy %.3f, mIoU %.3f\n",
@@ -341,6 +346,7 @@ int main(int argc, char** argv) {
   j["seeds"] = opt.seeds;
   j["frames"] = opt.frames;
   j["update_every_frames"] = opt.update_every;
+  j["relabel_min_input_change"] = opt.relabel_min_input_change;
   j["scenes"] = scenes;
   j["seconds"] = total.elapsedMs() / 1000.0;
   PrintSummary(opt, figures, total.elapsedMs() / 1000.0);

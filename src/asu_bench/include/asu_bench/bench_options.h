@@ -9,6 +9,7 @@
 
 #include "asu_core/status.h"
 #include "asu_planner/exploration_planner.h"
+#include "asu_semantic/semantic_map.h"
 
 namespace asu::bench {
 
@@ -44,6 +45,8 @@ struct BenchOptions {
   double sample_period_s = 5.0;       // one metrics row per this much simulated time
   double camera_rate_hz = 10.0;       // see the README: a third of the sim node's 30 Hz
   double semantic_period_s = 1.0;     // the semantic node's update timer in the sweep
+  // The semantic map's change gate, the node's default (semantic_map.h).
+  double relabel_min_input_change = semantic::kNodeRelabelMinInputChange;
   double start_clearance_m = 1.0;     // the robot starts this far from obstacles (as the demo)
   std::string model_path;             // the semantic network (ONNX)
   std::string out_dir = "asu_bench_results";

@@ -2,9 +2,18 @@
 // distribution of each surface voxel (semantic_input.h: SurfaceMask), and the one before it.
 //
 // Exactness: the network's output for a block depends only on the block's 24^3 cube (the block
-// and its 26 neighbours), so after markChanged(volume, changed) only blocks in the 26-neighbourhood
-// of a changed block are recomputed by update(); every other block keeps its stored result, which
+// and its 26 neighbours), so after markChanged(changed) only blocks in the 26-neighbourhood of a
+// changed block are recomputed by update(); every other block keeps its stored result, which
 // equals what a full recompute of the same volume would give. markAll() forces a full recompute.
+//
+// Change gate (markChanged(volume, changed) with relabel_min_input_change > 0, the paper's "bypass
+// the known and unchanged voxels"): every frame in view nudges the TSDF of thousands of voxels by
+// a fraction of a millimetre, and each nudge would re-label 27 blocks. A changed block re-labels
+// its neighbourhood only when one of its voxels moved its network input (semantic_input.h:
+// TSDF / truncation, colour / 255) by more than the threshold since the block last did, or became
+// observed or unobserved. Bound: the input a stored block was labelled from differs from the
+// current volume's by at most twice the threshold per voxel and channel (observed flags and
+// heights are exact) once no update is pending.
 //
 // The previous distribution of a voxel is the one it had before the last recompute that changed
 // it (a recompute giving the identical distribution keeps the older "previous"), which is what the
@@ -47,14 +56,24 @@ struct SemanticUpdateStats {
   std::size_t blocks_pending = 0;      // dirty blocks left for the next update (max_blocks_per_update)
   std::size_t nan_blocks_skipped = 0;  // dirty blocks holding non-finite values: kept as they were
   std::size_t nonfinite_voxels = 0;    // non-finite voxels met in cubes (read as unobserved)
+  std::size_t changes_gated = 0;       // changed blocks whose change stayed below the gate
+                                       // (markChanged(volume, ...) calls since the last update)
   std::size_t surface_voxels = 0;      // in the whole map after the update
   double encode_ms = 0.0, network_ms = 0.0, store_ms = 0.0, total_ms = 0.0;
 };
+
+// The change gate of the semantic node and of asu_bench (docs/benchmarks.md: a third less network
+// time in the exploration loop, the same labels to a few voxels in 180 000).
+constexpr double kNodeRelabelMinInputChange = 0.1;
 
 struct SemanticMapConfig {
   // At most this many blocks are recomputed per update() (0 = no limit); the rest stay dirty,
   // nearest-first is not attempted: the order is the block order (deterministic).
   std::size_t max_blocks_per_update = 0;
+  // The change gate (above): the largest change of a voxel's network input (|d tsdf| /
+  // truncation_distance_m, |d colour| / 255) that does not re-label its block's neighbourhood.
+  // 0 = every change re-labels (the map equals a full recompute). Must be in [0, 1).
+  double relabel_min_input_change = 0.0;
   Status validate() const;
 };
 
@@ -64,6 +83,9 @@ class SemanticMap {
 
   // Marks the blocks whose cube touches a changed block (the changed ones and their neighbours).
   void markChanged(const std::vector<BlockIndex>& changed);
+  // The same through the change gate: `volume` holds the changed blocks' new data. With
+  // relabel_min_input_change 0 it is markChanged(changed).
+  void markChanged(const fusion::TsdfVolume& volume, const std::vector<BlockIndex>& changed);
   // Marks every block of the volume and every stored block (a full recompute).
   void markAll(const fusion::TsdfVolume& volume);
   std::size_t numDirty() const { return dirty_.size(); }
@@ -87,6 +109,16 @@ class SemanticMap {
   SemanticMapConfig config_;
   std::unordered_map<BlockIndex, SemanticBlock, IndexHash> blocks_;
   std::set<BlockIndex, fusion::BlockIndexLess> dirty_;
+  // The change gate's reference: each block's input as it was when it last re-labelled.
+  struct InputSnapshot {
+    std::vector<float> tsdf_m;      // NaN = unobserved
+    std::vector<std::uint8_t> rgb;
+  };
+  std::unordered_map<BlockIndex, InputSnapshot, IndexHash> snapshots_;
+  std::size_t changes_gated_ = 0;
+  bool changedBeyondGate(const fusion::TsdfVolume& volume, const fusion::TsdfBlock* block) const;
+  void takeSnapshot(const fusion::TsdfBlock& block);
+  void markNeighbourhood(const BlockIndex& b);
   std::size_t surface_voxels_ = 0;
   double total_entropy_ = 0.0;
   std::uint64_t update_count_ = 0;

@@ -10,6 +10,7 @@ namespace asu::semantic {
 const char kBenchUsage[] =
     "usage: asu_semantic_bench [--seeds A-B[,C,...]] [--frames 1500] [--update-every 15]\n"
     "                          [--model FILE.onnx] [--threads 2] [--window-pairs 2]\n"
+    "                          [--relabel-min-change 0 (the online map's change gate)]\n"
     "                          [--json FILE] [--dump-cubes DIR]\n"
     "                          [--bookstore FILE.world|none] [--bookstore-frames 1500]\n"
     "  Seeds default to the \"test\" split of training/splits.json. Exit 0 ok, 1 a run failed,\n"
@@ -32,6 +33,17 @@ Status ParseInt(const std::string& key, const std::string& value, int min, int* 
                          value + "'");
   }
   *out = static_cast<int>(n);
+  return Status::Ok();
+}
+
+Status ParseFraction(const std::string& key, const std::string& value, double* out) {
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(value.c_str(), &end);
+  if (value.empty() || errno != 0 || *end != '\0' || !(x >= 0.0 && x < 1.0)) {
+    return Status::Error(key + ": expected a number in [0, 1), got '" + value + "'");
+  }
+  *out = x;
   return Status::Ok();
 }
 
@@ -80,6 +92,8 @@ Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
       s = ParseInt(key, value, 1, &o->update_every);
     } else if (key == "--threads") {
       s = ParseInt(key, value, 1, &o->threads);
+    } else if (key == "--relabel-min-change") {
+      s = ParseFraction(key, value, &o->relabel_min_input_change);
     } else if (key == "--window-pairs") {
       s = ParseInt(key, value, 0, &o->window_pairs);
     } else if (key == "--bookstore-frames") {

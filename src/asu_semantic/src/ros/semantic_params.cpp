@@ -26,6 +26,7 @@ Status CheckPeriod(const char* name, double period_s) {
 SemanticNodeParams::SemanticNodeParams() {
   model.path = DefaultModelPath();
   model.num_threads = 2;
+  map.relabel_min_input_change = kNodeRelabelMinInputChange;
 }
 
 std::string DefaultModelPath() {
@@ -40,6 +41,7 @@ Status LoadSemanticNodeParams(const ros::NodeHandle& nh, SemanticNodeParams* p) 
                   ReadParam(nh, "max_batch_blocks", &p->model.max_batch_blocks, &e) &&
                   ReadParam(nh, "num_threads", &p->model.num_threads, &e) &&
                   ReadCountParam(nh, "max_blocks_per_update", &p->map.max_blocks_per_update, &e) &&
+                  ReadParam(nh, "relabel_min_input_change", &p->map.relabel_min_input_change, &e) &&
                   ReadParam(nh, "update_period_s", &p->update_period_s, &e) &&
                   ReadParam(nh, "publish_cloud", &p->publish_cloud, &e) &&
                   ReadParam(nh, "cloud_period_s", &p->cloud_period_s, &e) &&

@@ -136,7 +136,7 @@ bool ApplyTsdfBatch(TsdfBatch batch, std::unique_ptr<fusion::TsdfVolume>* mirror
   if (reset) {
     map->markAll(**mirror);
   } else {
-    map->markChanged(changed);
+    map->markChanged(**mirror, changed);
   }
   return reset;
 }

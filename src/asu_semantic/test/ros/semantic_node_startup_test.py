@@ -41,6 +41,7 @@ class SemanticNodeStartupTest(unittest.TestCase):
             ("_max_batch_blocks:=0", "~max_batch_blocks"),
             ("_max_batch_blocks:=many", "~max_batch_blocks"),
             ("_max_blocks_per_update:=-3", "~max_blocks_per_update"),
+            ("_relabel_min_input_change:=1.5", "~relabel_min_input_change"),
             ("_object_min_voxels:=0", "~object_min_voxels"),
             ("_frame_id:=", "~frame_id"),
         ]

@@ -14,6 +14,7 @@ struct BenchOptions {
   int frames = 1500;                 // survey length per house (as in training)
   int update_every = 15;  // fused frames per online update: the node's 0.5 s period at 30 Hz
   int threads = 2;                   // OpenCV threads of the online and incremental parts
+  double relabel_min_input_change = 0.0;  // the online map's change gate (semantic_map.h)
   int window_pairs = 2;              // incremental/full window pairs per house and overlap
   std::string model_path;            // the .onnx
   std::string json_path;             // empty = no JSON

@@ -17,7 +17,8 @@ namespace asu::semantic {
 struct SemanticNodeParams {
   SemanticModelConfig
       model;  // ~model_path (default: DefaultModelPath()), ~max_batch_blocks, ~num_threads
-  SemanticMapConfig map;          // ~max_blocks_per_update (0 = all dirty blocks)
+  SemanticMapConfig map;          // ~max_blocks_per_update (0 = all dirty blocks),
+                                  // ~relabel_min_input_change (the change gate)
   // ~object_min_voxels, ~object_min_confidence (defaults: TunedObjectTrackerConfig())
   ObjectTrackerConfig objects = TunedObjectTrackerConfig();
   double update_period_s = 0.5;   // the update timer (ROS time: sim time under /use_sim_time)
@@ -26,7 +27,9 @@ struct SemanticNodeParams {
   double objects_period_s = 1.0;  // objects recomputed at most this often, after an update
   std::string frame_id = "map";   // frame of everything published (the TSDF's frame)
 
-  SemanticNodeParams();  // model.num_threads = 2, model.path = DefaultModelPath()
+  // model.num_threads = 2, model.path = DefaultModelPath(),
+  // map.relabel_min_input_change = kNodeRelabelMinInputChange
+  SemanticNodeParams();
 };
 
 // The shipped model: <asu_semantic package>/model/semnet_v1.onnx as found by rospack (the source
