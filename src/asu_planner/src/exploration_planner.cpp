@@ -358,7 +358,7 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
   for (int attempt = 0; attempt < config_.max_failed_plans; ++attempt) {
     w.restart();
     travel_ = TravelDistanceMap(safety_, robot, config_.lattice.cell_m);
-    const NbvResult nbv = selector_.select(field_, travel_, robot);
+    const NbvResult nbv = selector_.select(field_, travel_, robot, &safety_);
     t.nbv_ms += w.elapsedMs();
     if (!nbv.best) {
       follower_.clear();

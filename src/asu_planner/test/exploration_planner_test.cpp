@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace asu::planner {
 namespace {
 
-// A 6 m x 6 m room (walls 10 cm thick), fully known free floor; the information grid knows the
-// floor layer of cells and has frontier voxels along x = 4.5 m: everything above is unknown.
+// A 6 m x 6 m room (walls 10 cm thick) whose 2-D map is known free up to x = 5 m (unknown
+// beyond); the information grid knows the floor layer of cells and has frontier voxels along
+// x = 4.5 m: everything above is unknown.
 occupancy::ObstacleGrid Room() {
   occupancy::ObstacleGrid g;
   g.geometry.resolution_m = 0.05;
@@ -16,7 +18,11 @@ occupancy::ObstacleGrid Room() {
   g.cells.assign(120 * 120, occupancy::kCellFree);
   for (int y = 0; y < 120; ++y) {
     for (int x = 0; x < 120; ++x) {
-      if (x < 2 || y < 2 || x >= 118 || y >= 118) g.cells[y * 120 + x] = occupancy::kCellOccupied;
+      if (x < 2 || y < 2 || x >= 118 || y >= 118) {
+        g.cells[y * 120 + x] = occupancy::kCellOccupied;
+      } else if (x >= 100) {
+        g.cells[y * 120 + x] = occupancy::kCellUnknown;
+      }
     }
   }
   return g;
@@ -167,6 +173,54 @@ TEST(ExplorationPlanner, NotDoneWhileTheKnownVolumeGrows) {
     Drive(&p, &pose, &pan, 0.1 + 5.0 * k, 5.0);
   }
   EXPECT_FALSE(p.finished()) << p.status().reason;
+}
+
+TEST(ExplorationPlanner, NearestFrontierDrivesToTheFrontierUntilNoneIsLeft) {
+  // A corridor 12 m x 3 m whose 2-D map is known up to x = 9 m; around the start, frontier voxels
+  // of the 3-D map that no view clears (the maps never change here), as the floor and the space
+  // above 2 m around every pose the real camera scanned from.
+  occupancy::ObstacleGrid g;
+  g.geometry.resolution_m = 0.05;
+  g.geometry.width = 240;
+  g.geometry.height = 60;
+  g.cells.assign(240 * 60, occupancy::kCellFree);
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 0; x < 240; ++x) {
+      std::int8_t& c = g.cells[y * 240 + x];
+      if (x < 2 || y < 2 || x >= 238 || y >= 58) {
+        c = occupancy::kCellOccupied;
+      } else if (x >= 180) {
+        c = occupancy::kCellUnknown;
+      }
+    }
+  }
+  ExplorationConfig config;
+  config.objective = Objective::kNearestFrontier;
+  config.initial_scan_rad = 0.0;
+  ExplorationPlanner p(config);
+  for (int cy = 0; cy < 15; ++cy) {
+    for (int cx = 0; cx < 45; ++cx) p.setGeometryCell(CellIndex(cx, cy, 0), 64, 16, 0, 2.0f);
+    for (int cx = 3; cx < 13; ++cx) p.setGeometryCell(CellIndex(cx, cy, 5), 64, 0, 8, 0.0f);
+  }
+  Pose2d pose{1.5, 1.5, 0.0};
+  double pan = 0.0, max_x = pose.x_m;
+  const double dt = 0.1;
+  for (double t = 0.0; t < 200.0 && !p.finished(); t += dt) {
+    if (std::fmod(t, 1.0) < dt) p.setObstacleGrid(g, t);
+    const PlannerCommand c = p.step(pose, pan, t);
+    pose.yaw_rad += c.angular_radps * dt;
+    pose.x_m += c.linear_mps * dt * std::cos(pose.yaw_rad);
+    pose.y_m += c.linear_mps * dt * std::sin(pose.yaw_rad);
+    pan = WrapAngle(pan + std::clamp(WrapAngle(c.pan_rad - pan), -0.698 * dt, 0.698 * dt));
+    max_x = std::max(max_x, pose.x_m);
+    if (t < 60.0) continue;
+    // In the first minute the robot went to the frontier, 2.5 m before it.
+    ASSERT_GT(max_x, 6.3) << "nbv reached " << p.status().nbv_reached;
+  }
+  // It looked at the whole frontier from views near it, then found none left.
+  EXPECT_EQ(p.state(), PlannerState::kDone) << p.status().reason;
+  EXPECT_NE(p.status().reason.find("frontier cells"), std::string::npos) << p.status().reason;
+  EXPECT_GE(p.status().nbv_reached, 2u);
 }
 
 TEST(ExplorationPlanner, BoxedInRobotIsStuckOrDoneWithAReasonNeverSpinning) {

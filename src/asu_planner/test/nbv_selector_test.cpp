@@ -123,58 +123,82 @@ TEST(NbvSelector, BlacklistRemovesNearbyViews) {
   EXPECT_TRUE(selector.select(field, travel, s.robot).best);
 }
 
-TEST(NbvSelector, NearestFrontierPicksTheNearestFrontierView) {
-  Strip s(MovementForm::kMultiply);
-  s.info.setGeometry(CellIndex(16, 1, 5), 20, 0, 6, 0.f);  // 6 frontier voxels at x = 3.3 m
-  s.info.setGeometry(CellIndex(36, 1, 5), 20, 0, 9, 0.f);  // 9 at x = 7.3 m
-  const ViewScoringField field = s.field();
-  const TravelDistanceMap travel = s.travel();
-  NbvConfig config;
-  config.strategy = NbvStrategy::kNearestFrontier;
-  config.min_frontier_voxels = 5.0;
-  config.min_frontier_fraction = 0.0;
-  const NbvResult r = NbvSelector(config).select(field, travel, s.robot);
-  ASSERT_TRUE(r.best) << r.reason;
-  // No position with V >= 5 in some bin is nearer; the chosen bin has the position's most V.
-  double max_v = 0.0;
-  for (int b = 0; b < 36; ++b)
-    max_v = std::max(max_v, field.frontierVisibility(r.best->position, b));
-  EXPECT_EQ(field.frontierVisibility(r.best->position, r.best->bin), max_v);
-  EXPECT_GE(max_v, 5.0);
-  for (const PositionIndex& p : field.positions()) {
-    const Eigen::Vector2d c = field.centerOf(p);
-    for (int b = 0; b < 36; ++b) {
-      if (field.frontierVisibility(p, b) >= 5.0) {
-        EXPECT_GE(travel.distanceM(c.x(), c.y()), r.best->travel_distance_m);
+// A corridor x in [-1, 9), y in [-1, 1.4) with walls (its border cells) whose 2-D map is known
+// free up to x = 7 m and unknown beyond: the frontier cells lie along x = 6.975 m.
+SafetyMap Corridor() {
+  occupancy::ObstacleGrid g = OpenFloor(-1.0, -1.0, 9.0, 1.4).grid();
+  const int w = g.geometry.width, h = g.geometry.height;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      std::int8_t& c = g.cells[static_cast<std::size_t>(y) * w + x];
+      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) {
+        c = occupancy::kCellOccupied;
+      } else if ((g.geometry.min_ix + x) * 0.05 >= 7.0 - 1e-9) {
+        c = occupancy::kCellUnknown;
       }
     }
   }
-  EXPECT_LT(r.best->x_m, 5.0);  // the near frontier
-  config.min_frontier_voxels = 20.0;
-  const NbvResult none = NbvSelector(config).select(field, travel, s.robot);
-  EXPECT_FALSE(none.best);
-  EXPECT_NE(none.reason.find("min_frontier_voxels"), std::string::npos) << none.reason;
-  EXPECT_NE(none.reason.find("best 9"), std::string::npos) << none.reason;
+  return SafetyMap(g, SafetyConfig());
 }
 
-TEST(NbvSelector, NearestFrontierSkipsScrapsWhileABigFrontierIsLeft) {
+TEST(NbvSelector, NearestFrontierGoesToTheNearestFrontierOfThe2dMap) {
   Strip s(MovementForm::kMultiply);
-  s.info.setGeometry(CellIndex(16, 1, 5), 20, 0, 6, 0.f);    // 6 frontier voxels at x = 3.3 m
-  s.info.setGeometry(CellIndex(36, 1, 5), 20, 0, 200, 0.f);  // 200 at x = 7.3 m
+  // Frontier voxels of the 3-D map next to the robot (the floor below the camera's field of view,
+  // say): no camera there clears them, and they are no frontier of the 2-D map.
+  s.info.setGeometry(CellIndex(6, 1, 5), 20, 0, 50, 0.f);
+  s.safety = Corridor();
   const ViewScoringField field = s.field();
   const TravelDistanceMap travel = s.travel();
   NbvConfig config;
   config.strategy = NbvStrategy::kNearestFrontier;
-  config.min_frontier_voxels = 5.0;
-  config.min_frontier_fraction = 0.1;  // V >= 20 while the big frontier is in view
-  const NbvResult r = NbvSelector(config).select(field, travel, s.robot);
+  NbvSelector selector(config);
+  const NbvResult r = selector.select(field, travel, s.robot, &s.safety);
   ASSERT_TRUE(r.best) << r.reason;
-  EXPECT_GE(field.frontierVisibility(r.best->position, r.best->bin), 20.0);
-  EXPECT_GT(r.best->x_m, 5.0);  // the big frontier, beyond the scraps
-  config.min_frontier_fraction = 0.0;
-  const NbvResult near = NbvSelector(config).select(field, travel, s.robot);
-  ASSERT_TRUE(near.best);
-  EXPECT_LT(near.best->x_m, 5.0);
+  // The nearest position within frontier_reach_m (2.5 m) of the frontier, looking at it.
+  EXPECT_NEAR(r.best->x_m, 4.6, 1e-9);
+  EXPECT_NEAR(r.best->y_m, 0.2, 1e-9);
+  EXPECT_EQ(r.best->bin, 0);
+  EXPECT_NEAR(r.best->travel_distance_m, 4.4, 1e-6);
+  EXPECT_TRUE(r.reason.empty());
+  // Without the 2-D map there is no frontier to go to.
+  const NbvResult no_map = selector.select(field, travel, s.robot);
+  EXPECT_FALSE(no_map.best);
+  EXPECT_NE(no_map.reason.find("2-D map"), std::string::npos) << no_map.reason;
+
+  // Reached: the frontier cells it saw do not count again; the corridor's corners are left,
+  // seen from closer.
+  selector.excludeView(r.best->position, r.best->bin);
+  const NbvResult corners = selector.select(field, travel, s.robot, &s.safety);
+  ASSERT_TRUE(corners.best) << corners.reason;
+  EXPECT_GT(corners.best->x_m, r.best->x_m);
+  EXPECT_GT(corners.best->travel_distance_m, r.best->travel_distance_m);
+  // Reached too: every frontier cell has been seen; the frontier is explored.
+  selector.excludeView(corners.best->position, corners.best->bin);
+  const NbvResult done = selector.select(field, travel, s.robot, &s.safety);
+  EXPECT_FALSE(done.best);
+  EXPECT_NE(done.reason.find("min_frontier_cells 10"), std::string::npos) << done.reason;
+  EXPECT_NE(done.reason.find("46 on the 2-D map, 46 of them seen from reached views"),
+            std::string::npos)
+      << done.reason;
+}
+
+TEST(NbvSelector, NearestFrontierCountsOnlyFrontierCellsInSight) {
+  Strip s(MovementForm::kMultiply);
+  // A wall across the corridor at x = 5 m: the frontier behind it is 2 m from the views before
+  // it, out of their sight, and the robot cannot get past.
+  occupancy::ObstacleGrid g = Corridor().grid();
+  const int w = g.geometry.width, wall_x = 100 - g.geometry.min_ix;
+  for (int y = 0; y < g.geometry.height; ++y) {
+    g.cells[static_cast<std::size_t>(y) * w + wall_x] = occupancy::kCellOccupied;
+  }
+  s.safety = SafetyMap(g, SafetyConfig());
+  const ViewScoringField field = s.field();
+  NbvConfig config;
+  config.strategy = NbvStrategy::kNearestFrontier;
+  const NbvResult r = NbvSelector(config).select(field, s.travel(), s.robot, &s.safety);
+  EXPECT_FALSE(r.best) << r.best->x_m;
+  EXPECT_GT(r.views_unreachable, 0u);
+  EXPECT_NE(r.reason.find("min_frontier_cells"), std::string::npos) << r.reason;
 }
 
 TEST(NbvSelector, ExcludedViewsAreNotChosenAgain) {
@@ -228,6 +252,12 @@ TEST(NbvConfig, ValidateNamesTheField) {
   c = NbvConfig();
   c.min_view_score = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(c.validate().message().find("min_view_score"), std::string::npos);
+  c = NbvConfig();
+  c.min_frontier_cells = 0;
+  EXPECT_NE(c.validate().message().find("min_frontier_cells"), std::string::npos);
+  c = NbvConfig();
+  c.frontier_reach_m = 0.0;
+  EXPECT_NE(c.validate().message().find("frontier_reach_m"), std::string::npos);
 }
 
 }  // namespace

@@ -1,9 +1,18 @@
 // Next best view: NBV = argmax over safe views of F (view_scoring_field.h), among views whose
-// position the robot can reach (TravelDistanceMap) and that are not blacklisted. The
-// nearest_frontier baseline instead takes the reachable safe view with frontier visibility
-// V >= max(min_frontier_voxels, min_frontier_fraction x the best V) nearest to the robot (classic
-// frontier exploration, Yamauchi 1997, which also ignores frontier regions too small to matter),
-// the azimuth with most frontier voxels at that position.
+// position the robot can reach (TravelDistanceMap) and that are not blacklisted.
+//
+// The nearest_frontier baseline is classic frontier exploration (Yamauchi 1997) on the 2-D map:
+// frontier cells are known free cells with an unknown 4-neighbour (beyond the grid is unknown).
+// A view sees those within frontier_reach_m of its position, inside its horizontal field of view,
+// with no obstacle cell on the line between, except the ones a view the robot has reached saw
+// (the camera looked at them from close by and they stayed frontier: out of its sight, as under
+// furniture). The baseline takes the reachable view nearest to the robot that sees at least
+// min_frontier_cells of them, at the azimuth that sees the most; none left: explored.
+// The field's frontier visibility V is no measure of this: it counts the 3-D map's frontier
+// voxels in the cells a ray crosses, and near the robot nearly all of them lie just outside the
+// camera's vertical field of view (the floor, and the space above 2 m, within 2 m of every pose
+// it scanned from) or behind pixels without a depth return (surfaces beyond the range): the
+// nearest view "onto a frontier" stayed next to the robot and saw nothing new.
 #pragma once
 
 #include <optional>
@@ -11,6 +20,7 @@
 #include <vector>
 
 #include "asu_core/status.h"
+#include "asu_planner/safety_map.h"
 #include "asu_planner/travel_distance.h"
 #include "asu_planner/view_scoring_field.h"
 
@@ -21,8 +31,8 @@ enum class NbvStrategy { kField, kNearestFrontier };
 struct NbvConfig {
   NbvStrategy strategy = NbvStrategy::kField;
   double min_view_score = 1.0;       // F below this is "no view with positive score"
-  double min_frontier_voxels = 4.0;  // nearest_frontier: V at least this
-  double min_frontier_fraction = 0.1;  // nearest_frontier: and at least this share of the best V
+  int min_frontier_cells = 10;       // nearest_frontier: frontier cells a view must see
+  double frontier_reach_m = 2.5;     // nearest_frontier: a view sees frontier cells this close
   double blacklist_radius_m = 0.6;   // a blacklisted target removes views this close
   double min_goal_distance_m = 0.0;  // views nearer than this to the robot are skipped (0 = none)
   Status validate() const;
@@ -49,8 +59,10 @@ struct NbvResult {
 class NbvSelector {
  public:
   explicit NbvSelector(const NbvConfig& config);
+  // safety: the 2-D map the frontier cells come from (nearest_frontier needs it; the field
+  // strategy ignores it).
   NbvResult select(const ViewScoringField& field, const TravelDistanceMap& travel,
-                   const Eigen::Vector2d& robot_xy_m) const;
+                   const Eigen::Vector2d& robot_xy_m, const SafetyMap* safety = nullptr) const;
   void blacklist(const Eigen::Vector2d& xy_m);
   // Excludes one view (position and bin) from later selections: a view the robot has reached
   // was taken; choosing it again would repeat the same observation (and could loop forever
@@ -64,6 +76,8 @@ class NbvSelector {
  private:
   bool isBlacklisted(const Eigen::Vector2d& xy_m) const;
   bool isExcluded(const PositionIndex& position, int bin) const;
+  NbvResult selectNearestFrontier(const ViewScoringField& field, const SafetyMap* safety,
+                                  std::vector<ViewCandidate> candidates, NbvResult result) const;
   NbvConfig config_;
   std::vector<Eigen::Vector2d> blacklist_;
   std::vector<std::pair<PositionIndex, int>> excluded_;

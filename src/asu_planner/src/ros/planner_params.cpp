@@ -51,8 +51,8 @@ Status LoadPlannerNodeParams(const ros::NodeHandle& nh, PlannerNodeParams* p) {
       ReadParam(nh, "obstacle_sigma_m", &c.safety.obstacle_sigma_m, &e) &&
       ReadParam(nh, "known_radius_m", &c.safety.known_radius_m, &e) &&
       ReadParam(nh, "min_view_score", &c.nbv.min_view_score, &e) &&
-      ReadParam(nh, "min_frontier_voxels", &c.nbv.min_frontier_voxels, &e) &&
-      ReadParam(nh, "min_frontier_fraction", &c.nbv.min_frontier_fraction, &e) &&
+      ReadParam(nh, "min_frontier_cells", &c.nbv.min_frontier_cells, &e) &&
+      ReadParam(nh, "frontier_reach_m", &c.nbv.frontier_reach_m, &e) &&
       ReadParam(nh, "blacklist_radius_m", &c.nbv.blacklist_radius_m, &e) &&
       ReadParam(nh, "min_goal_distance_m", &c.nbv.min_goal_distance_m, &e) &&
       ReadParam(nh, "lattice_cell_m", &c.lattice.cell_m, &e) &&
