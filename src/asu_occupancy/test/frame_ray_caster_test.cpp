@@ -82,6 +82,19 @@ TEST(SingleRay, BeyondMaxRangeClearsWithoutEndPoint) {
   EXPECT_EQ(map.numFree(), 90u);
 }
 
+TEST(SingleRay, InfinitePixelIsAReturnBeyondRange) {
+  // REP-118: +inf = no return within the sensor's range; clears like a return beyond it.
+  const Isometry3d T = test::LookAt(kEye, kEye + Eigen::Vector3d::UnitX());
+  OccupancyMap far{OccupancyConfig()}, inf{OccupancyConfig()};
+  InsertStats stats;
+  ASSERT_TRUE(far.insertFrame(OnePixel(10.0f), T).ok());
+  ASSERT_TRUE(inf.insertFrame(OnePixel(std::numeric_limits<float>::infinity()), T, &stats).ok());
+  EXPECT_EQ(stats.pixels.max_range, 1u);
+  EXPECT_EQ(inf.numFree(), 90u);
+  EXPECT_EQ(inf.numOccupied(), 0u);
+  EXPECT_EQ(inf.numFree(), far.numFree());
+}
+
 TEST(SingleRay, NanPixelClearsOnlyWhenConfigured) {
   const Isometry3d T = test::LookAt(kEye, kEye + Eigen::Vector3d::UnitX());
   OccupancyMap off{OccupancyConfig()};
@@ -108,7 +121,8 @@ TEST(BadDepths, AreSkippedAndCounted) {
   InsertStats stats;
   ASSERT_TRUE(map.insertFrame(f, T, &stats).ok());
   EXPECT_EQ(stats.pixels.hit, 1u);
-  EXPECT_EQ(stats.pixels.skipped, 7u);
+  EXPECT_EQ(stats.pixels.max_range, 1u);  // +inf: REP-118 "too far", a free ray to max range
+  EXPECT_EQ(stats.pixels.skipped, 6u);
   EXPECT_EQ(map.numOccupied(), 1u);
 
   // A frame with no usable pixel and a frame of the wrong size are refused; the map stays.

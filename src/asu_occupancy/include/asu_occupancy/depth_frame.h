@@ -29,8 +29,9 @@ struct DepthFrame {
 
 enum class RayKind : unsigned char {
   kHit,       // a return within max_range_m: free ray plus an occupied end voxel
-  kMaxRange,  // a return beyond max_range_m: free ray cut at max_range_m, no end voxel
-  kClear,     // a NaN/+inf pixel with nan_clear_range_m > 0: free ray of that length, no end
+  kMaxRange,  // a return beyond max_range_m, or +inf (REP-118 "too far"): free ray cut at
+              // max_range_m, no end voxel
+  kClear,     // a NaN pixel with nan_clear_range_m > 0: free ray of that length, no end
 };
 
 struct PixelRay {
@@ -80,7 +81,13 @@ class PixelGeometry {
       ++(in_range ? counts->hit : counts->max_range);
       return true;
     }
-    if (nan_clear_range_m > 0.0 && (std::isnan(d) || d == INFINITY)) {
+    if (d == INFINITY) {  // REP-118 "too far": nothing within range, a return beyond it
+      ray->point_map = CutAtRange(origin_, point(u, v, 1.0f), 2.0 * max_range_m_);
+      ray->kind = RayKind::kMaxRange;
+      ++counts->max_range;
+      return true;
+    }
+    if (nan_clear_range_m > 0.0 && std::isnan(d)) {
       ray->point_map = CutAtRange(origin_, point(u, v, 1.0f), nan_clear_range_m);
       ray->kind = RayKind::kClear;
       ++counts->cleared;

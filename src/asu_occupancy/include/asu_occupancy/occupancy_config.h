@@ -29,9 +29,11 @@ struct OccupancyConfig {
   double prob_miss = 0.4;                    // log-odds -0.405 per miss
   double clamping_min_prob = 0.1192;         // OctoMap's defaults
   double clamping_max_prob = 0.971;
-  double max_range_m = 4.5;  // longer returns clear free space up to this range, no end point
-  // A NaN (or +inf, REP-118 "too far") pixel casts a free ray of this length without an end
-  // point; 0 = off. Must not exceed max_range_m.
+  // Longer returns, and +inf pixels (REP-118 "too far"), clear free space up to this range, no
+  // end point.
+  double max_range_m = 4.5;
+  // A NaN pixel casts a free ray of this length without an end point; 0 = off. Must not exceed
+  // max_range_m.
   double nan_clear_range_m = 0.0;
   FreeRayMode free_ray_mode = FreeRayMode::kPerEndVoxel;
   std::size_t max_nodes = 10000000;  // OcTree nodes; new voxels are refused beyond it

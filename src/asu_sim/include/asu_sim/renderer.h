@@ -1,14 +1,15 @@
 // Z-buffer renderer of a Scene as seen by a pinhole RGB-D camera: RGB (rgb8), depth (metres
-// along the optical axis, NaN where invalid, REP-118), class ids and instance ids per pixel.
-// Depth outside [min_depth_m, max_depth_m] is invalid (NaN) like a Kinect v1; the noise model
-// is applied to valid depths. Deterministic: the same seed and calls give the same images.
+// along the optical axis, REP-118), class ids and instance ids per pixel. Depth beyond
+// max_depth_m, or nothing seen, is +inf ("too far": no return within the range, so the ray is
+// free that far); nearer than min_depth_m is NaN (a Kinect v1 returns nothing there); the noise
+// model is applied to finite depths. Deterministic: the same seed and calls give the same images.
 //
 // A one-thread software z-buffer: the scene is tessellated once into map-frame triangles grouped
 // in small clusters with bounding boxes; per frame, clusters outside the view frustum are skipped,
 // the rest are moved to the optical frame, clipped at the near plane and scan-converted into an
 // inverse-depth buffer plus a triangle index per pixel; one resolve pass then writes depth,
 // colour (flat shading, once per triangle per frame), class and instance images. Pixels that see
-// nothing are black, NaN, class 0, instance 0. Rendering is two-sided (meshes of any winding show
+// nothing are black, +inf, class 0, instance 0. Rendering is two-sided (meshes of any winding show
 // from both sides); only the hidden far faces of closed primitives are skipped, which changes no
 // pixel.
 #pragma once
@@ -39,7 +40,7 @@ struct RenderedFrame {
   int width_px = 0;
   int height_px = 0;
   std::vector<std::uint8_t> rgb;           // 3 bytes per pixel, R G B
-  std::vector<float> depth_m;              // NaN = no valid return
+  std::vector<float> depth_m;              // +inf = too far or nothing, NaN = too close
   std::vector<std::uint16_t> class_id;     // 0 = nothing; set wherever geometry is seen,
                                            // also beyond the depth range
   std::vector<std::uint16_t> instance_id;  // 0 = nothing

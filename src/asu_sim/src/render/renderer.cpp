@@ -343,12 +343,13 @@ void Renderer::Impl::resolve(RenderedFrame* frame) const {
   const float min_depth_m = static_cast<float>(config.min_depth_m);
   const float max_depth_m = static_cast<float>(config.max_depth_m);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  // Nothing seen leaves 1/z = 0, whose depth (+inf) fails the range test.
+  const float inf = std::numeric_limits<float>::infinity();
+  // REP-118: beyond the range (or nothing seen: 1/z = 0) is +inf, "too far"; too close is NaN.
   const float* __restrict w = inv_depth.data();
   float* __restrict depth_m = frame->depth_m.data();
   for (std::size_t i = 0; i < num_pixels; ++i) {
     const float z = 1.0f / w[i];
-    depth_m[i] = (z >= min_depth_m && z <= max_depth_m) ? z : nan;
+    depth_m[i] = z > max_depth_m ? inf : (z >= min_depth_m ? z : nan);
   }
 
   const std::uint32_t* __restrict tri = tri_index.data();

@@ -122,8 +122,10 @@ inline FrameCheck CheckAgainstRayCaster(const Scene& scene, const RenderConfig& 
         if (!(error <= tolerance_m)) ok = false;
         if (std::isfinite(error))
           check.max_depth_error_m = std::max(check.max_depth_error_m, error);
+      } else if (hit.instance_id != 0 && hit.depth_m < config.min_depth_m) {
+        ok = ok && std::isnan(depth);  // too close
       } else {
-        ok = ok && std::isnan(depth);
+        ok = ok && depth == INFINITY;  // too far, or nothing (REP-118)
       }
       if (!ok && ++check.mismatches <= 5) {
         ADD_FAILURE() << "pixel (" << u << ", " << v << "): rendered instance "

@@ -217,9 +217,9 @@ TEST(RendererFrameTest, GaussianNoiseOnRenderedDepthHasTheConfiguredSigma) {
   double sum = 0.0, sum_sq = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < a.depth_m.size(); ++i) {
-    ASSERT_EQ(std::isnan(a.depth_m[i]), std::isnan(b.depth_m[i]));
+    ASSERT_EQ(std::isfinite(a.depth_m[i]), std::isfinite(b.depth_m[i]));
     ASSERT_EQ(a.class_id[i], b.class_id[i]);
-    if (std::isnan(a.depth_m[i])) continue;
+    if (!std::isfinite(a.depth_m[i])) continue;
     const double e = b.depth_m[i] - a.depth_m[i];
     sum += e;
     sum_sq += e * e;
@@ -248,7 +248,10 @@ TEST(RendererFrameTest, DepthRangeIsCheckedBeforeTheNoise) {
     int valid = 0, beyond = 0, labelled = 0;
     for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
       labelled += frame.class_id[i] == ToId(SemanticClass::kWall);
-      if (std::isnan(frame.depth_m[i])) continue;
+      if (!std::isfinite(frame.depth_m[i])) {
+        EXPECT_EQ(frame.depth_m[i], INFINITY);  // REP-118 "too far"
+        continue;
+      }
       ++valid;
       beyond += frame.depth_m[i] > config.max_depth_m;
     }
@@ -300,7 +303,7 @@ TEST(RendererFrameTest, EmptySceneSeesNothing) {
   renderer.render(CameraPose(Vector3d(0.0, 0.0, 1.0)), &frame);
   ASSERT_EQ(frame.depth_m.size(), 640u * 480u);
   for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
-    ASSERT_TRUE(std::isnan(frame.depth_m[i]));
+    ASSERT_EQ(frame.depth_m[i], INFINITY);  // nothing within range: "too far"
     ASSERT_EQ(frame.class_id[i], 0);
     ASSERT_EQ(frame.instance_id[i], 0);
   }

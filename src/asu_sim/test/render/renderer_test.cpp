@@ -57,7 +57,7 @@ TEST(RendererTest, BoxFaceDepthIsAxialDistanceAndOutsideIsEmpty) {
         ASSERT_EQ(frame.class_id[i], kTable) << u << "," << v;
         max_error_m = std::max(max_error_m, std::abs(frame.depth_m[i] - 2.5));
       } else if (u < 109 || u > 530 || v < 134 || v > 345) {
-        ASSERT_TRUE(std::isnan(frame.depth_m[i])) << u << "," << v;
+        ASSERT_EQ(frame.depth_m[i], INFINITY) << u << "," << v;  // nothing seen: "too far"
         ASSERT_EQ(frame.class_id[i], 0) << u << "," << v;
         ASSERT_EQ(frame.instance_id[i], 0) << u << "," << v;
       }
