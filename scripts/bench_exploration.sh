@@ -24,6 +24,6 @@ done
 if [[ ! -x "$WS/devel/lib/asu_bench/asu_bench" ]]; then "$ROOT/scripts/setup.sh"; fi
 "$ROOT/scripts/build.sh" asu_bench_sweep >/dev/null
 asu_source_ws
-mkdir -p "$OUT"
+mkdir -p "$OUT" "$ROS_HOME"
 rosrun asu_bench asu_bench --out "$OUT" --jobs "$JOBS" "${ARGS[@]}"
 echo "bench_exploration.sh: report in $OUT/report.md, figures in $OUT/plots/, targets in $OUT/summary.json"
