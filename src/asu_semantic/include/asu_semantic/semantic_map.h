@@ -63,7 +63,7 @@ struct SemanticUpdateStats {
 };
 
 // The change gate of the semantic node and of asu_bench (docs/benchmarks.md: a third less network
-// time in the exploration loop, the same labels to a few voxels in 180 000).
+// time in the exploration loop; on the semantic benchmark's houses the same accuracy and mIoU).
 constexpr double kNodeRelabelMinInputChange = 0.1;
 
 struct SemanticMapConfig {

@@ -44,8 +44,8 @@ SemanticServer::SemanticServer(ros::NodeHandle nh, SemanticNodeParams params,
 
   ROS_INFO(
       "asu_semantic: model %s; max_batch_blocks %d, num_threads %d, max_blocks_per_update %zu "
-      "(0 = all), relabel_min_input_change %.3f, update every %.2f s, cloud %s every %.2f s, objects every %.2f s (>= %d "
-      "voxels, mean confidence >= %.2f), frame '%s'",
+      "(0 = all), relabel_min_input_change %.3f, update every %.2f s, cloud %s every %.2f s, "
+      "objects every %.2f s (>= %d voxels, mean confidence >= %.2f), frame '%s'",
       params_.model.path.c_str(), params_.model.max_batch_blocks, params_.model.num_threads,
       params_.map.max_blocks_per_update, params_.map.relabel_min_input_change,
       params_.update_period_s,
