@@ -11,8 +11,8 @@
 // The field's frontier visibility V is no measure of this: it counts the 3-D map's frontier
 // voxels in the cells a ray crosses, and near the robot nearly all of them lie just outside the
 // camera's vertical field of view (the floor, and the space above 2 m, within 2 m of every pose
-// it scanned from) or behind pixels without a depth return (surfaces beyond the range): the
-// nearest view "onto a frontier" stayed next to the robot and saw nothing new.
+// it scanned from) or, while far pixels cleared nothing, behind pixels without a depth return:
+// the nearest view "onto a frontier" stayed next to the robot and saw nothing new.
 #pragma once
 
 #include <optional>
