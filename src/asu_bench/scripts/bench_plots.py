@@ -113,8 +113,9 @@ def write_plots(runs, plots_dir):
         fig, axes = plt.subplots(1, len(panels), figsize=(5.0 * len(panels), 4.0), squeeze=False)
         for ax, (xname, yname, swapped) in zip(axes[0], panels):
             panel(ax, groups, xname, yname, swapped)
-        fig.suptitle("%s: mean over %d generated scenes" % (
-            title, len({r.scene for r in generated})), fontsize=10)
+        scenes = len({r.scene for r in generated})
+        fig.suptitle("%s\nmean over %d generated scene%s" % (title, scenes, "" if scenes == 1 else "s"),
+                     fontsize=10)
         fig.tight_layout()
         fig.savefig(os.path.join(plots_dir, name), dpi=DPI, metadata={"Software": None})
         plt.close(fig)
