@@ -4,18 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "asu_semantic/semantic_input.h"
+#include "shipped_model.h"
 
 namespace asu::semantic {
 namespace {
 
-std::shared_ptr<SemanticModel> LoadShipped() {
-  SemanticModelConfig config;
-  config.path = std::string(ASU_SEMANTIC_MODEL_DIR) + "/semnet_v1.onnx";
-  std::unique_ptr<SemanticModel> model;
-  const Status s = SemanticModel::Load(config, &model);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return std::shared_ptr<SemanticModel>(std::move(model));
-}
+using test::LoadShippedModel;
 
 // Two blocks with a floor plane at z = 0.1 m (voxel z = 2) observed; ground truth: the floor
 // voxels of x < 8 (block 0 only), class floor.
@@ -39,7 +33,7 @@ struct Fixture {
 TEST(BenchMapEval, ConfusionUsesTheMapsLabelsAndCountsUnlabelledTargets) {
   Fixture f;
   const GroundTruthLookup lookup(f.gt);
-  SemanticMap map(LoadShipped(), SemanticMapConfig());
+  SemanticMap map(LoadShippedModel(), SemanticMapConfig());
   ConfusionMatrix empty_cm;
   std::vector<ObservedTarget> targets;
   MapConfusionStats st = AddMapConfusion(f.volume, map, lookup, &empty_cm, &targets);
@@ -88,7 +82,7 @@ TEST(BenchMapEval, IncrementalConfusionFollowsTheMap) {
   // Start with block 0 only; block 1 arrives, then loses its observations.
   fusion::TsdfVolume volume{fusion::TsdfConfig()};
   *volume.allocateBlock(BlockIndex(0, 0, 0)) = *f.volume.findBlock(BlockIndex(0, 0, 0));
-  SemanticMap map(LoadShipped(), SemanticMapConfig());
+  SemanticMap map(LoadShippedModel(), SemanticMapConfig());
   IncrementalMapConfusion scored;
   std::vector<BlockIndex> updated;
   auto step = [&](const std::vector<BlockIndex>& changed) {

@@ -7,20 +7,12 @@
 #include <cmath>
 
 #include "asu_semantic/semantic_input.h"
+#include "shipped_model.h"
 
 namespace asu::semantic {
 namespace {
 
-const std::string kModelPath = std::string(ASU_SEMANTIC_MODEL_DIR) + "/semnet_v1.onnx";
-
-std::shared_ptr<SemanticModel> LoadShipped() {
-  SemanticModelConfig config;
-  config.path = kModelPath;
-  std::unique_ptr<SemanticModel> model;
-  const Status s = SemanticModel::Load(config, &model);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return std::shared_ptr<SemanticModel>(std::move(model));
-}
+using test::LoadShippedModel;
 
 // Every block of the box [0, nx) x [0, ny) x [0, nz), unobserved.
 fusion::TsdfVolume BoxVolume(int nx, int ny, int nz) {
@@ -94,7 +86,7 @@ TEST(BenchWindows, TooSmallVolumesGiveNoPairs) {
 }
 
 TEST(BenchWindows, MaxProbDiffNeedsTheSameLayout) {
-  auto model = LoadShipped();
+  auto model = LoadShippedModel();
   ASSERT_NE(model, nullptr);
   fusion::TsdfVolume small = BoxVolume(3, 3, 1), large = BoxVolume(4, 3, 1);
   AddSurfaces(&small);
@@ -114,7 +106,7 @@ TEST(BenchWindows, MaxProbDiffNeedsTheSameLayout) {
 }
 
 TEST(BenchWindows, IncrementalOnAPairEqualsAFullRecomputeAndDoesLess) {
-  auto model = LoadShipped();
+  auto model = LoadShippedModel();
   ASSERT_NE(model, nullptr);
   fusion::TsdfVolume volume = BoxVolume(16, 5, 1);
   AddSurfaces(&volume);

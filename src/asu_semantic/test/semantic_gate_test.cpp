@@ -5,20 +5,12 @@
 #include <cmath>
 
 #include "asu_semantic/semantic_map.h"
+#include "shipped_model.h"
 
 namespace asu::semantic {
 namespace {
 
-const std::string kModelPath = std::string(ASU_SEMANTIC_MODEL_DIR) + "/semnet_v1.onnx";
-
-std::shared_ptr<SemanticModel> LoadShipped() {
-  SemanticModelConfig config;
-  config.path = kModelPath;
-  std::unique_ptr<SemanticModel> model;
-  const Status s = SemanticModel::Load(config, &model);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return std::shared_ptr<SemanticModel>(std::move(model));
-}
+using test::LoadShippedModel;
 
 // One block holding a horizontal surface (a floor at z = 0.12 m inside the block), observed,
 // in grey; the rest of the volume is empty.
@@ -64,7 +56,7 @@ TEST(SemanticGate, OffMarksEveryChange) {
 TEST(SemanticGate, SmallChangesWaitUntilTheyAddUp) {
   FloorBlock f;
   const double trunc_m = f.volume.config().truncation_distance_m;
-  SemanticMap map(LoadShipped(), Gated(0.1));
+  SemanticMap map(LoadShippedModel(), Gated(0.1));
   map.markChanged(f.volume, {f.index});  // first seen: no reference yet
   EXPECT_EQ(map.numDirty(), 27u);
   SemanticUpdateStats stats;
@@ -102,7 +94,7 @@ TEST(SemanticGate, SmallChangesWaitUntilTheyAddUp) {
 
 TEST(SemanticGate, ObservedFlagsNaNAndRemovalAlwaysCount) {
   FloorBlock f;
-  SemanticMap map(LoadShipped(), Gated(0.5));
+  SemanticMap map(LoadShippedModel(), Gated(0.5));
   map.markChanged(f.volume, {f.index});
   ASSERT_TRUE(map.update(f.volume, nullptr).ok());
   // A voxel becomes unobserved (its value unchanged): counts whatever the threshold.
@@ -133,7 +125,7 @@ TEST(SemanticGate, ObservedFlagsNaNAndRemovalAlwaysCount) {
 
 TEST(SemanticGate, MarkAllAndClearResetTheReference) {
   FloorBlock f;
-  SemanticMap map(LoadShipped(), Gated(0.1));
+  SemanticMap map(LoadShippedModel(), Gated(0.1));
   map.markAll(f.volume);  // the reference is the volume now
   ASSERT_TRUE(map.update(f.volume, nullptr).ok());
   map.markChanged(f.volume, {f.index});  // nothing changed since markAll

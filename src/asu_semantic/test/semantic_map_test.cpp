@@ -12,21 +12,17 @@
 #include "asu_semantic/semantic_map.h"
 #include "asu_sim/house_generator.h"
 #include "asu_sim/renderer.h"
+#include "shipped_model.h"
 
 namespace asu::semantic {
 namespace {
 
-const std::string kModelPath = std::string(ASU_SEMANTIC_MODEL_DIR) + "/semnet_v1.onnx";
 const std::string kFixtures = std::string(ASU_SEMANTIC_TEST_DIR) + "/fixtures";
+using test::kShippedModelPath;
 
+// Batches of 16: the maps below split their blocks into several forward calls.
 std::shared_ptr<SemanticModel> LoadShipped(int batch = 16) {
-  SemanticModelConfig config;
-  config.path = kModelPath;
-  config.max_batch_blocks = batch;
-  std::unique_ptr<SemanticModel> model;
-  const Status s = SemanticModel::Load(config, &model);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return std::shared_ptr<SemanticModel>(std::move(model));
+  return test::LoadShippedModel(batch);
 }
 
 // A small generated house scanned along a short survey; frames are integrated on demand.
@@ -97,7 +93,7 @@ TEST(SemanticModel, ShippedModelLoadsAndRejectsBadFiles) {
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("/nonexistent/semnet.onnx"), std::string::npos) << s.message();
   // A truncated copy of the shipped model.
-  std::ifstream in(kModelPath, std::ios::binary);
+  std::ifstream in(kShippedModelPath, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_GT(bytes.size(), 4000u);
   const std::string truncated = ::testing::TempDir() + "/truncated.onnx";

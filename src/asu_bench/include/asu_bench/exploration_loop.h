@@ -27,7 +27,8 @@ struct LoopConfig {
   fusion::TsdfConfig tsdf;
   occupancy::OccupancyConfig occupancy;
   planner::ExplorationConfig planner;
-  semantic::SemanticMapConfig semantic_map;  // its change gate: the semantic node's parameter
+  // The semantic node's change gate by default (asu_semantic ~relabel_min_input_change).
+  semantic::SemanticMapConfig semantic_map = semantic::NodeSemanticMapConfig();
   double physics_dt_s = 0.01;       // one loop iteration (the sim node's clock step)
   double map_period_s = 0.5;        // occupancy layers to the planner
   double semantic_period_s = 0.5;   // semantic updates (0 = no semantic map)

@@ -77,6 +77,13 @@ struct SemanticMapConfig {
   Status validate() const;
 };
 
+// The semantic node's defaults (the same in asu_bench's loop).
+inline SemanticMapConfig NodeSemanticMapConfig() {
+  SemanticMapConfig c;
+  c.relabel_min_input_change = kNodeRelabelMinInputChange;
+  return c;
+}
+
 class SemanticMap {
  public:
   SemanticMap(std::shared_ptr<SemanticModel> model, const SemanticMapConfig& config);

@@ -26,7 +26,7 @@ Status CheckPeriod(const char* name, double period_s) {
 SemanticNodeParams::SemanticNodeParams() {
   model.path = DefaultModelPath();
   model.num_threads = 2;
-  map.relabel_min_input_change = kNodeRelabelMinInputChange;
+  map = NodeSemanticMapConfig();
 }
 
 std::string DefaultModelPath() {

@@ -28,7 +28,7 @@ struct SemanticNodeParams {
   std::string frame_id = "map";   // frame of everything published (the TSDF's frame)
 
   // model.num_threads = 2, model.path = DefaultModelPath(),
-  // map.relabel_min_input_change = kNodeRelabelMinInputChange
+  // map = NodeSemanticMapConfig()
   SemanticNodeParams();
 };
 
