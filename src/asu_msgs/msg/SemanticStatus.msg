@@ -10,6 +10,8 @@ uint32 blocks_recomputed        # last update: blocks run through the network
 uint32 blocks_reused            # last update: labelled blocks kept as they were
 uint32 blocks_removed           # last update: blocks whose labels are gone
 uint32 blocks_pending           # dirty blocks left for the next update (~max_blocks_per_update)
+uint32 changes_gated            # last update: block changes below ~relabel_min_input_change (labels kept)
+uint64 changes_gated_total      # the same, summed over all updates
 uint64 surface_voxels           # labelled surface voxels in the map
 uint32[] voxels_per_class       # num_classes entries: surface voxels by argmax label
 float64 total_entropy_nats      # sum over surface voxels of the class entropy

@@ -287,6 +287,8 @@ void ToLcm(const SemanticStats& in, std::int64_t utime, asu_lcm::semantic_status
   out->blocks_total = in.blocks_total;
   out->blocks_recomputed = in.blocks_recomputed;
   out->blocks_pending = in.blocks_pending;
+  out->changes_gated = in.changes_gated;
+  out->changes_gated_total = in.changes_gated_total;
   out->surface_voxels = in.surface_voxels;
   out->voxels_per_class.assign(in.voxels_per_class.begin(), in.voxels_per_class.end());
   out->num_classes = CountOf(out->voxels_per_class);
@@ -306,6 +308,8 @@ Status FromLcm(const asu_lcm::semantic_status_t& in, SemanticStats* out) {
   out->blocks_total = in.blocks_total;
   out->blocks_recomputed = in.blocks_recomputed;
   out->blocks_pending = in.blocks_pending;
+  out->changes_gated = in.changes_gated;
+  out->changes_gated_total = in.changes_gated_total;
   out->surface_voxels = in.surface_voxels;
   out->voxels_per_class.assign(in.voxels_per_class.begin(), in.voxels_per_class.end());
   out->total_entropy_nats = in.total_entropy_nats;

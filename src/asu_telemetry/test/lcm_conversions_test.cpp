@@ -82,6 +82,8 @@ TEST(LcmConversions, MapStatsAndObjectsRoundTrip) {
   ASSERT_EQ(s.voxels_per_class.size(), 17u);
   EXPECT_EQ(s.voxels_per_class[1], 300);
   EXPECT_EQ(s.surface_voxels, 1000);
+  EXPECT_EQ(s.changes_gated, 25);
+  EXPECT_EQ(s.changes_gated_total, 700);
   const ObjectList l = RoundTrip(test::Objects());
   ASSERT_EQ(l.objects.size(), 2u);
   EXPECT_EQ(l.objects[1].class_name, "chair");

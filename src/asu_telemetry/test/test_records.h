@@ -85,6 +85,8 @@ inline SemanticStats Semantic() {
   s.blocks_total = 500;
   s.blocks_recomputed = 40;
   s.blocks_pending = 3;
+  s.changes_gated = 25;
+  s.changes_gated_total = 700;
   s.surface_voxels = 1000;
   s.voxels_per_class.assign(17, 0);
   s.voxels_per_class[1] = 300;

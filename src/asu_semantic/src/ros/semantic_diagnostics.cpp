@@ -31,6 +31,7 @@ void SemanticDiagnostics::produce(diagnostic_updater::DiagnosticStatusWrapper& s
   stat.add("dropped/nan_blocks", s.nan_blocks_skipped);
   stat.add("blocks", s.blocks_total);
   stat.add("blocks_pending", s.blocks_pending);
+  stat.add("changes_gated", s.changes_gated_total);
   stat.add("surface_voxels", s.surface_voxels);
   stat.add("objects", s.num_objects);
   if (problems > last_problems_) {

@@ -131,6 +131,7 @@ void SemanticServer::updateMap() {
     return;
   }
   nan_blocks_skipped_ += stats.nan_blocks_skipped;
+  changes_gated_total_ += stats.changes_gated;
   if (!updated.empty()) cloud_dirty_ = objects_dirty_ = true;
   const double voxel_size_m = mirror_->config().voxel_size_m;
   if (blocks_pub_.getNumSubscribers() == 0) {
@@ -156,6 +157,8 @@ void SemanticServer::updateMap() {
   status_.blocks_reused = static_cast<std::uint32_t>(stats.blocks_reused);
   status_.blocks_removed = static_cast<std::uint32_t>(stats.blocks_removed);
   status_.blocks_pending = static_cast<std::uint32_t>(stats.blocks_pending);
+  status_.changes_gated = static_cast<std::uint32_t>(stats.changes_gated);
+  status_.changes_gated_total = changes_gated_total_;
   status_.encode_ms = stats.encode_ms;
   status_.network_ms = stats.network_ms;
   status_.total_ms = total.elapsedMs();

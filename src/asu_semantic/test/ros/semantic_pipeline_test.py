@@ -263,6 +263,11 @@ class SemanticPipelineTest(unittest.TestCase):
                       list(status.voxels_per_class), status.model_path))
         rospy.loginfo("semantic_pipeline_test: " + summary)
         sys.stderr.write("semantic_pipeline_test: " + summary + "\n")
+        # The node runs with its default change gate (~relabel_min_input_change 0.1): once the
+        # room is seen, most block changes are noise on voxels already observed, and the gate
+        # keeps their labels (0 here would mean the gate is not applied).
+        self.assertGreater(status.changes_gated_total, 0, "no block change was gated")
+        self.assertLessEqual(status.changes_gated, status.changes_gated_total)
         self.assertGreaterEqual(gt_fraction, GROUND_TRUTH_FLOOR_FRACTION_MIN, summary)
         self.assertGreaterEqual(fraction, FLOOR_FRACTION_MIN,
                                 "floor fraction below FLOOR_FRACTION_MIN %.2f: %s" % (FLOOR_FRACTION_MIN, summary))

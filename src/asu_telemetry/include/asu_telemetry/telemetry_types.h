@@ -116,6 +116,8 @@ struct SemanticStats {
   double stamp_s = 0.0;
   std::int64_t update_count = 0, tsdf_messages = 0, rejected_messages = 0, rejected_blocks = 0;
   int blocks_total = 0, blocks_recomputed = 0, blocks_pending = 0;
+  int changes_gated = 0;                 // last update: block changes below the relabel gate
+  std::int64_t changes_gated_total = 0;  // the same, summed over all updates
   std::int64_t surface_voxels = 0;
   std::vector<int> voxels_per_class;  // class catalog order
   double total_entropy_nats = 0.0;

@@ -103,6 +103,8 @@ Status FromRos(const asu_msgs::SemanticStatus& msg, SemanticStats* out) {
   out->blocks_total = static_cast<int>(msg.blocks_total);
   out->blocks_recomputed = static_cast<int>(msg.blocks_recomputed);
   out->blocks_pending = static_cast<int>(msg.blocks_pending);
+  out->changes_gated = static_cast<int>(msg.changes_gated);
+  out->changes_gated_total = static_cast<std::int64_t>(msg.changes_gated_total);
   out->surface_voxels = static_cast<std::int64_t>(msg.surface_voxels);
   out->voxels_per_class.assign(msg.voxels_per_class.begin(), msg.voxels_per_class.end());
   out->total_entropy_nats = msg.total_entropy_nats;
@@ -122,6 +124,8 @@ void ToRos(const SemanticStats& in, asu_msgs::SemanticStatus* out) {
   out->blocks_total = static_cast<std::uint32_t>(in.blocks_total);
   out->blocks_recomputed = static_cast<std::uint32_t>(in.blocks_recomputed);
   out->blocks_pending = static_cast<std::uint32_t>(in.blocks_pending);
+  out->changes_gated = static_cast<std::uint32_t>(in.changes_gated);
+  out->changes_gated_total = static_cast<std::uint64_t>(in.changes_gated_total);
   out->surface_voxels = static_cast<std::uint64_t>(in.surface_voxels);
   out->voxels_per_class.assign(in.voxels_per_class.begin(), in.voxels_per_class.end());
   out->total_entropy_nats = in.total_entropy_nats;

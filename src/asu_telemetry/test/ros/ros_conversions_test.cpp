@@ -252,6 +252,8 @@ TEST(RosConversions, StatusesAndObjectsRoundTrip) {
   s.voxels_per_class[1] = 4000;
   s.total_entropy_nats = 99.0;
   s.total_ms = 50.0;
+  s.changes_gated = 12;
+  s.changes_gated_total = 345;
   s.num_objects = 3;
   SemanticStats ss;
   ASSERT_TRUE(FromRos(s, &ss).ok());

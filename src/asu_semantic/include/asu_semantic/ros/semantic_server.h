@@ -76,6 +76,7 @@ class SemanticServer {
   ros::Time last_cloud_time_, last_objects_time_;
   std::vector<ObjectId> removed_by_reset_;
   std::uint64_t nan_blocks_skipped_ = 0;
+  std::uint64_t changes_gated_total_ = 0;  // block changes the gate kept from re-labelling
   std::uint64_t reported_rejections_ = 0;  // rejected messages + blocks at the last status
   asu_msgs::SemanticStatus status_;
   SemanticDiagnostics diagnostics_;
