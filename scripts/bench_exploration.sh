@@ -25,5 +25,11 @@ if [[ ! -x "$WS/devel/lib/asu_bench/asu_bench" ]]; then "$ROOT/scripts/setup.sh"
 "$ROOT/scripts/build.sh" asu_bench_sweep >/dev/null
 asu_source_ws
 mkdir -p "$OUT" "$ROS_HOME"
+# Which code made the runs: appended once per start (a sweep resumed later adds a line).
+{
+  printf '%s commit %s' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$(git -C "$ROOT" rev-parse HEAD 2>/dev/null || echo unknown)"
+  if [[ -n "$(git -C "$ROOT" status --porcelain --untracked-files=no 2>/dev/null)" ]]; then printf ' (with uncommitted changes)'; fi
+  printf ' args: --jobs %s %s\n' "$JOBS" "${ARGS[*]:-}"
+} >> "$OUT/provenance.txt"
 rosrun asu_bench asu_bench --out "$OUT" --jobs "$JOBS" "${ARGS[@]}"
 echo "bench_exploration.sh: report in $OUT/report.md, figures in $OUT/plots/, targets in $OUT/summary.json"
