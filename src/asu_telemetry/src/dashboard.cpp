@@ -180,9 +180,10 @@ void MapLines(const TelemetryState& st, double now_s, const DashboardOptions& o,
     const SemanticStats& s = st.semantic->value;
     lines->push_back(
         Label("semantic") +
-        StrFormat("%lld labelled voxels  entropy %.1f nats  %d objects  %.0f ms/update",
+        StrFormat("%lld labelled voxels  entropy %.1f nats  %d objects  %.0f ms/update  "
+                  "%lld changes gated",
                   static_cast<long long>(s.surface_voxels), s.total_entropy_nats, s.num_objects,
-                  s.total_ms) +
+                  s.total_ms, static_cast<long long>(s.changes_gated_total)) +
         TopClasses(s.voxels_per_class, 4) +
         Age(p, now_s - st.semantic->received_s, o.stale_after_s));
   } else {

@@ -47,6 +47,22 @@ TEST(TelemetryState, UndecodableMessagesAreCountedNotKept) {
   EXPECT_NE(text.find("1 undecodable"), std::string::npos) << text;
 }
 
+TEST(Dashboard, SemanticLineShowsTheChangeGate) {
+  TelemetryState s;
+  SemanticStats stats;
+  stats.surface_voxels = 1234;
+  stats.num_objects = 3;
+  stats.total_ms = 12.0;
+  stats.changes_gated = 4;
+  stats.changes_gated_total = 56;
+  s.semantic = Latest<SemanticStats>{stats, 1.0};
+  const std::string text = RenderDashboard(s, 1.5, DashboardOptions());
+  EXPECT_NE(text.find("1234 labelled voxels"), std::string::npos) << text;
+  EXPECT_NE(text.find("56 changes gated"), std::string::npos) << "the run's total, not the last "
+                                                                  "update's 4\n"
+                                                               << text;
+}
+
 TEST(Dashboard, ShowsPosePlannerMapAndHealth) {
   double end_s = 0.0;
   const TelemetryState s = StateFromFixture(&end_s);
