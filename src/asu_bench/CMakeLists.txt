@@ -47,7 +47,7 @@ install(TARGETS asu_bench asu_bench_sweep asu_mapping_bench asu_planner_bench as
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-catkin_install_python(PROGRAMS scripts/bench_report.py
+catkin_install_python(PROGRAMS scripts/bench_report.py scripts/bench_snapshot.py
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES scripts/bench_runs.py scripts/bench_plots.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Tests of scripts/bench_report.py (with its modules bench_runs.py, bench_plots.py) on hand-made
+"""Tests of scripts/bench_report.py (with its modules bench_runs.py, bench_plots.py) and
+scripts/bench_snapshot.py on hand-made
 run files (2 generated scenes, 1 file scene, all 6 methods, a few rows each) whose answers are
 computed by hand below.
 
@@ -32,6 +33,7 @@ br = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(br)  # puts scripts/ first in sys.path: its modules bench_runs, bench_plots
 import bench_plots  # noqa: E402
 import bench_runs  # noqa: E402
+import bench_snapshot  # noqa: E402
 
 # As the runner writes them: no "scenes" or "methods" (they choose the runs, not how a run goes).
 OPTIONS = {"seed": 1, "camera_rate_hz": 30.0, "semantic_period_s": 1.0,
@@ -326,6 +328,96 @@ class BenchReportTest(unittest.TestCase):
         with open(path, "w") as f:
             f.write('{"run_id": "house_s2__ours",\n "scene": }\n')
         self.assertIn(path + ": line 2 column", run_report(d, d)[1])
+
+
+def snapshot(sweep, results):
+    with contextlib.redirect_stderr(io.StringIO()), contextlib.redirect_stdout(io.StringIO()):
+        return bench_snapshot.snapshot(sweep, results)
+
+
+def listing(directory):
+    return sorted(os.listdir(directory)) if os.path.isdir(directory) else []
+
+
+class BenchSnapshotTest(unittest.TestCase):
+    """A sweep checkpointed while it runs, continued from the results folder, then complete."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="bench_snapshot_test_")
+        self.sweep = os.path.join(self.tmp, "sweep")
+        self.results = os.path.join(self.tmp, "results")
+        os.makedirs(self.results)
+        with open(os.path.join(self.results, "README.md"), "w") as f:
+            f.write("kept\n")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def runs(self, directory):
+        return os.path.join(directory, "runs")
+
+    def test_only_complete_scenes_reach_the_report(self):
+        write_run(self.runs(self.sweep), "house_s10", "ours")
+        with open(os.path.join(self.sweep, "provenance.txt"), "w") as f:
+            f.write("2026-12-20T15:00:02Z commit abc args: --jobs 2\n")
+        self.assertEqual(snapshot(self.sweep, self.results), [])
+        self.assertEqual(listing(self.results), ["README.md", "in_progress", "provenance.txt"])
+        self.assertEqual(listing(os.path.join(self.results, "in_progress")),
+                         ["house_s10__ours.csv", "house_s10__ours.json"])
+
+        write_all(self.sweep, only_scenes=("house_s2",))
+        with open(os.path.join(self.runs(self.sweep), "house_s10__dijkstra.csv"), "w") as f:
+            f.write("a run still going: no .json yet\n")
+        self.assertEqual(snapshot(self.sweep, self.results), ["house_s2"])
+        self.assertEqual(listing(os.path.join(self.results, "in_progress")),
+                         ["house_s10__ours.csv", "house_s10__ours.json"])
+        self.assertEqual(listing(self.runs(self.results)),
+                         sorted("house_s2__%s.%s" % (m, e) for m in bench_runs.METHODS
+                                for e in ("csv", "json")))
+        # The report is the merge of the complete scene's runs alone.
+        alone = os.path.join(self.tmp, "alone")
+        write_all(alone, only_scenes=("house_s2",))
+        self.assertEqual(run_report(alone, alone), (0, ""))
+        names = ["report.md", "summary.json", "metrics.csv"] + \
+            [os.path.join("plots", n) for n, *_ in bench_plots.FIGURES]
+        self.assertEqual(filecmp.cmpfiles(alone, self.results, names, shallow=False)[1:], ([], []))
+        with open(os.path.join(self.results, "README.md")) as f:
+            self.assertEqual(f.read(), "kept\n")
+
+    def test_continued_from_the_results_folder_gives_the_full_report(self):
+        write_all(self.sweep, only_scenes=("house_s2", "house_s10"), skip=("house_s10__dijkstra",))
+        snapshot(self.sweep, self.results)
+        # A new machine: the sweep's folder is gone, the results folder is all there is.
+        resumed = os.path.join(self.tmp, "resumed")
+        os.makedirs(self.runs(resumed))
+        for sub in ("runs", "in_progress"):
+            for name in listing(os.path.join(self.results, sub)):
+                shutil.copyfile(os.path.join(self.results, sub, name),
+                                os.path.join(self.runs(resumed), name))
+        self.assertEqual(len(listing(self.runs(resumed))), 2 * 11)
+        write_run(self.runs(resumed), "house_s10", "dijkstra")
+        write_all(resumed, only_scenes=("bookstore",))
+        self.assertEqual(snapshot(resumed, self.results), ["house_s2", "house_s10", "bookstore"])
+        self.assertNotIn("in_progress", listing(self.results))
+        full = os.path.join(self.tmp, "full")
+        write_all(full)
+        self.assertEqual(run_report(full, full), (0, ""))
+        names = ["report.md", "summary.json", "metrics.csv"] + \
+            [os.path.join("runs", n) for n in listing(self.runs(full))]
+        self.assertEqual(filecmp.cmpfiles(full, self.results, names, shallow=False)[1:], ([], []))
+
+    def test_two_sweeps_in_one_folder_are_refused(self):
+        write_run(self.runs(self.sweep), "house_s2", "ours")
+        write_run(self.runs(self.sweep), "house_s10", "ours", expected=EXPECTED[:6])
+        with self.assertRaises(br.ReportError):
+            snapshot(self.sweep, self.results)
+        self.assertEqual(listing(self.results), ["README.md"])
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            rc = bench_snapshot.main([os.path.join(self.tmp, "nowhere"), self.results])
+        self.assertEqual(rc, 1)
+        self.assertIn("bench_snapshot: error: no %s" % os.path.join(self.tmp, "nowhere", "runs"),
+                      err.getvalue())
 
 
 if __name__ == "__main__":

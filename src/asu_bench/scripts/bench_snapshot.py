@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""Report of a sweep that is still running, or was cut off: the scenes whose runs are all complete.
+
+  bench_snapshot.py SWEEP_OUT RESULTS_DIR
+
+SWEEP_OUT is a sweep's --out (its runs/ is read, never changed). RESULTS_DIR gets report.md,
+summary.json, metrics.csv, plots/ and runs/ of the scenes whose every expected run is complete
+(what `asu_bench merge` writes for them), in_progress/ with the complete runs of the other scenes,
+and SWEEP_OUT's provenance.txt; its other files (a README) stay. With no complete scene yet only
+in_progress/ and provenance.txt change. The sweep continues from RESULTS_DIR alone: copy its runs/
+and in_progress/ into a new SWEEP_OUT/runs/ and run the same sweep command there.
+"""
+import glob
+import json
+import os
+import shutil
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_report  # noqa: E402
+
+REPORT_FILES = ("report.md", "summary.json", "metrics.csv")
+
+
+def split_runs(runs_dir):
+    """(complete scenes, {run id: scene} of the complete runs, expected run count).
+
+    A run is complete when its .csv and .json are both there (asu_bench writes the .json last,
+    atomically); the scenes and their runs are the expected_runs of the run files."""
+    done, expected = {}, []
+    for path in sorted(glob.glob(os.path.join(runs_dir, "*.json"))):
+        run_id = os.path.basename(path)[:-len(".json")]
+        if not os.path.exists(os.path.join(runs_dir, run_id + ".csv")):
+            continue
+        try:
+            with open(path, encoding="utf-8") as f:
+                meta = json.load(f)
+            run_expected, scene = meta["expected_runs"], meta["scene"]
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            raise bench_report.ReportError("%s: not a run file of asu_bench (%s)" % (path, e))
+        if expected and run_expected != expected:
+            raise bench_report.ReportError(
+                "%s expects other runs than the files before it: two sweeps in one folder" % path)
+        expected = run_expected
+        done[run_id] = scene
+    scenes = {}
+    for run_id in expected:
+        scenes.setdefault(run_id.split("__")[0], []).append(run_id)
+    complete = [s for s, ids in scenes.items() if all(i in done for i in ids)]
+    return complete, done, len(expected)
+
+
+def copy_run(runs_dir, run_id, target_dir):
+    os.makedirs(target_dir, exist_ok=True)
+    for ext in (".csv", ".json"):
+        shutil.copyfile(os.path.join(runs_dir, run_id + ext),
+                        os.path.join(target_dir, run_id + ext))
+
+
+def snapshot(sweep_out, results_dir):
+    """Writes RESULTS_DIR as the module says; returns the complete scenes."""
+    runs_dir = os.path.join(sweep_out, "runs")
+    if not os.path.isdir(runs_dir):
+        raise bench_report.ReportError("no %s" % runs_dir)
+    complete, done, n_expected = split_runs(runs_dir)
+    with tempfile.TemporaryDirectory(prefix="bench_snapshot_") as tmp:
+        for run_id, scene in done.items():
+            copy_run(runs_dir, run_id,
+                     os.path.join(tmp, "complete", "runs") if scene in complete
+                     else os.path.join(tmp, "pending"))
+        if complete:  # the report first: when it fails RESULTS_DIR is left as it was
+            report_dir = os.path.join(tmp, "report")
+            if bench_report.main(["--out", report_dir, os.path.join(tmp, "complete")]) != 0:
+                raise bench_report.ReportError("the report of the complete scenes failed")
+        os.makedirs(results_dir, exist_ok=True)
+        shutil.rmtree(os.path.join(results_dir, "in_progress"), ignore_errors=True)
+        if os.path.isdir(os.path.join(tmp, "pending")):
+            shutil.copytree(os.path.join(tmp, "pending"), os.path.join(results_dir, "in_progress"))
+        provenance = os.path.join(sweep_out, "provenance.txt")
+        if os.path.exists(provenance):
+            shutil.copyfile(provenance, os.path.join(results_dir, "provenance.txt"))
+        if complete:
+            for name in ("runs", "plots"):
+                shutil.rmtree(os.path.join(results_dir, name), ignore_errors=True)
+                shutil.copytree(os.path.join(report_dir, name), os.path.join(results_dir, name))
+            for name in REPORT_FILES:
+                shutil.copyfile(os.path.join(report_dir, name), os.path.join(results_dir, name))
+    print("bench_snapshot: %d of %d runs complete; scenes in the report (%d): %s%s"
+          % (len(done), n_expected, len(complete), " ".join(complete) or "none",
+             "" if complete else " (the report in %s left as it was)" % results_dir))
+    return complete
+
+
+def main(argv=None):
+    args = sys.argv[1:] if argv is None else argv
+    if len(args) != 2 or args[0] in ("-h", "--help"):
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    try:
+        snapshot(args[0], args[1])
+    except (bench_report.ReportError, OSError) as e:
+        print("bench_snapshot: error: %s" % e, file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
