@@ -11,7 +11,6 @@ in_progress/ and provenance.txt change. The sweep continues from RESULTS_DIR alo
 and in_progress/ into a new SWEEP_OUT/runs/ and run the same sweep command there.
 """
 import glob
-import json
 import os
 import shutil
 import sys
@@ -19,43 +18,41 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_report  # noqa: E402
+import bench_runs  # noqa: E402
 
 REPORT_FILES = ("report.md", "summary.json", "metrics.csv")
 
 
-def split_runs(runs_dir):
-    """(complete scenes, {run id: scene} of the complete runs, expected run count).
+def scene_of(run_id):
+    """A run id is SCENE__METHOD (asu_bench's expected_runs name them so)."""
+    return run_id.split("__")[0]
 
-    A run is complete when its .csv and .json are both there (asu_bench writes the .json last,
-    atomically); the scenes and their runs are the expected_runs of the run files."""
-    done, expected = {}, []
-    for path in sorted(glob.glob(os.path.join(runs_dir, "*.json"))):
-        run_id = os.path.basename(path)[:-len(".json")]
-        if not os.path.exists(os.path.join(runs_dir, run_id + ".csv")):
-            continue
-        try:
-            with open(path, encoding="utf-8") as f:
-                meta = json.load(f)
-            run_expected, scene = meta["expected_runs"], meta["scene"]
-        except (OSError, ValueError, KeyError, TypeError) as e:
-            raise bench_report.ReportError("%s: not a run file of asu_bench (%s)" % (path, e))
-        if expected and run_expected != expected:
+
+def split_runs(sweep_out, fresh_dir):
+    """(complete scenes, the complete runs, expected run count).
+
+    The runs are what bench_runs.load_runs reads (a run without its .json is unfinished); the
+    scenes and their runs are the expected_runs of the run files."""
+    try:
+        runs = bench_runs.load_runs([sweep_out], fresh_dir)
+    except bench_report.ReportError:
+        if not glob.glob(os.path.join(sweep_out, "runs", "*.json")):
+            return [], [], 0  # no run finished yet
+        raise
+    expected = runs[0].meta.get("expected_runs")
+    for run in runs:
+        if not isinstance(run.meta.get("expected_runs"), list):
+            raise bench_report.ReportError("%s: no expected_runs list" % run.json_path)
+        if run.meta["expected_runs"] != expected:
             raise bench_report.ReportError(
-                "%s expects other runs than the files before it: two sweeps in one folder" % path)
-        expected = run_expected
-        done[run_id] = scene
+                "%s expects other runs than %s: two sweeps in one folder" % (run.json_path,
+                                                                            runs[0].json_path))
+    done = {run.run_id for run in runs}
     scenes = {}
     for run_id in expected:
-        scenes.setdefault(run_id.split("__")[0], []).append(run_id)
+        scenes.setdefault(scene_of(run_id), []).append(run_id)
     complete = [s for s, ids in scenes.items() if all(i in done for i in ids)]
-    return complete, done, len(expected)
-
-
-def copy_run(runs_dir, run_id, target_dir):
-    os.makedirs(target_dir, exist_ok=True)
-    for ext in (".csv", ".json"):
-        shutil.copyfile(os.path.join(runs_dir, run_id + ext),
-                        os.path.join(target_dir, run_id + ext))
+    return complete, runs, len(expected)
 
 
 def snapshot(sweep_out, results_dir):
@@ -63,20 +60,21 @@ def snapshot(sweep_out, results_dir):
     runs_dir = os.path.join(sweep_out, "runs")
     if not os.path.isdir(runs_dir):
         raise bench_report.ReportError("no %s" % runs_dir)
-    complete, done, n_expected = split_runs(runs_dir)
     with tempfile.TemporaryDirectory(prefix="bench_snapshot_") as tmp:
-        for run_id, scene in done.items():
-            copy_run(runs_dir, run_id,
-                     os.path.join(tmp, "complete", "runs") if scene in complete
-                     else os.path.join(tmp, "pending"))
+        complete, done, n_expected = split_runs(sweep_out, os.path.join(tmp, "none"))
+        bench_runs.copy_runs([r for r in done if scene_of(r.run_id) in complete],
+                             os.path.join(tmp, "complete"))
+        bench_runs.copy_runs([r for r in done if scene_of(r.run_id) not in complete],
+                             os.path.join(tmp, "pending"))
         if complete:  # the report first: when it fails RESULTS_DIR is left as it was
             report_dir = os.path.join(tmp, "report")
             if bench_report.main(["--out", report_dir, os.path.join(tmp, "complete")]) != 0:
                 raise bench_report.ReportError("the report of the complete scenes failed")
         os.makedirs(results_dir, exist_ok=True)
         shutil.rmtree(os.path.join(results_dir, "in_progress"), ignore_errors=True)
-        if os.path.isdir(os.path.join(tmp, "pending")):
-            shutil.copytree(os.path.join(tmp, "pending"), os.path.join(results_dir, "in_progress"))
+        if any(scene_of(r.run_id) not in complete for r in done):
+            shutil.copytree(os.path.join(tmp, "pending", "runs"),
+                            os.path.join(results_dir, "in_progress"))
         provenance = os.path.join(sweep_out, "provenance.txt")
         if os.path.exists(provenance):
             shutil.copyfile(provenance, os.path.join(results_dir, "provenance.txt"))
