@@ -49,18 +49,13 @@ TEST(TelemetryState, UndecodableMessagesAreCountedNotKept) {
 
 TEST(Dashboard, SemanticLineShowsTheChangeGate) {
   TelemetryState s;
-  SemanticStats stats;
-  stats.surface_voxels = 1234;
-  stats.num_objects = 3;
-  stats.total_ms = 12.0;
-  stats.changes_gated = 4;
-  stats.changes_gated_total = 56;
+  const SemanticStats stats = test::Semantic();  // 25 changes gated by the last update, 700 in all
   s.semantic = Latest<SemanticStats>{stats, 1.0};
   const std::string text = RenderDashboard(s, 1.5, DashboardOptions());
-  EXPECT_NE(text.find("1234 labelled voxels"), std::string::npos) << text;
-  EXPECT_NE(text.find("56 changes gated"), std::string::npos) << "the run's total, not the last "
-                                                                  "update's 4\n"
-                                                               << text;
+  EXPECT_NE(text.find("1000 labelled voxels"), std::string::npos) << text;
+  EXPECT_NE(text.find("700 changes gated"), std::string::npos) << "the run's total, not the last "
+                                                                   "update's 25\n"
+                                                                << text;
 }
 
 TEST(Dashboard, ShowsPosePlannerMapAndHealth) {
