@@ -8,7 +8,7 @@ alpha: 1.0                   # weight of the semantic information (paper: 1.0)
 beta: 0.3                    # weight of the geometric information (paper: 0.3)
 frontier_weight: 1.0         # weight of the frontier visibility V
 movement_form: multiply      # multiply (F = G L) | divide (the paper's printed eq. 7) | none
-movement_sigma_m: 4.0        # sigma of L = exp(-d^2 / 2 sigma^2), d = travel distance
+movement_sigma_m: 8.0        # sigma of L = exp(-d^2 / 2 sigma^2), d = travel distance
 vsf_cell_m: 0.4
 azimuth_bins: 36
 view_clearance_m: 0.35       # views only this far from obstacles

@@ -69,7 +69,7 @@ struct VsfConfig {
   int elevation_rays = 12;
   double frontier_weight = 1.0;  // weight of V (the paper uses alpha)
   MovementForm movement = MovementForm::kMultiply;
-  double movement_sigma_m = 4.0;  // sigma of L
+  double movement_sigma_m = 8.0;  // sigma of L (docs/benchmarks.md, Exploration: 4 m chased scraps)
   // alpha, beta and the unknown-voxel gain of I(c) (the objective's weights: the field reads
   // the information grid with these).
   InfoWeights weights;
