@@ -3,10 +3,16 @@
 //   asu_exploration_run [--seed N] [--scene FILE] [--rooms N] [--min-area M2] [--max-area M2]
 //                       [--area M2] [--max-sim-time S] [--objective NAME] [--path NAME]
 //                       [--camera NAME] [--no-semantic] [--start-clearance M] [--json FILE]
+//                       [--camera-rate HZ] [--semantic-period S] [--nbv-log]
+// --nbv-log: a line per new target (where from, its gain = V + I, score, travel distance) and,
+// when the next one is chosen, what the field says of the previous view now (how much of the
+// gain the robot really collected).
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "asu_bench/exploration_loop.h"
@@ -28,10 +34,49 @@ sim::CoverageScore Score(const bench::ExplorationLoop& loop, const sim::GroundTr
   return labels.score();
 }
 
+// --nbv-log: one line per new target, and what the field says of the previous one when the next
+// is chosen.
+class NbvLog {
+ public:
+  void update(const bench::ExplorationLoop& loop) {
+    const planner::ExplorationPlanner& planner = loop.planner();
+    if (planner.status().nbv_targets == targets_seen_) return;
+    targets_seen_ = planner.status().nbv_targets;
+    const planner::ViewScoringField& field = planner.field();
+    if (last_) {
+      std::printf("  left   gain %.1f -> %.1f  V %.0f -> %.0f  after %.1f m %.1f s\n", last_->gain,
+                  field.gain(last_->position, last_->bin), last_frontier_,
+                  field.frontierVisibility(last_->position, last_->bin),
+                  loop.distanceM() - last_distance_m_, loop.timeS() - last_time_s_);
+    }
+    last_ = planner.target();
+    if (last_) {
+      const Pose2d p = loop.simulator().robot().pose();
+      last_frontier_ = field.frontierVisibility(last_->position, last_->bin);
+      last_distance_m_ = loop.distanceM();
+      last_time_s_ = loop.timeS();
+      const double frontier_gain = planner.config().vsf.frontier_weight * last_frontier_;
+      std::printf("t=%6.1f %6.1f m  nbv %u at (%.1f, %.1f) az %4.0f deg from (%.1f, %.1f): "
+                  "gain %.1f (V %.0f, I %.1f) score %.1f travel %.1f m\n",
+                  loop.timeS(), loop.distanceM(), targets_seen_, last_->x_m, last_->y_m,
+                  last_->azimuth_rad * 180.0 / M_PI, p.x_m, p.y_m, last_->gain, last_frontier_,
+                  last_->gain - frontier_gain, last_->score,
+                  planner.travel().distanceM(last_->x_m, last_->y_m));
+    }
+    std::fflush(stdout);
+  }
+
+ private:
+  std::uint32_t targets_seen_ = 0;
+  std::optional<planner::ViewCandidate> last_;
+  double last_frontier_ = 0.0, last_distance_m_ = 0.0, last_time_s_ = 0.0;
+};
+
 int Usage() {
   std::cerr << "usage: asu_exploration_run [--seed N] [--scene FILE] [--rooms N] [--min-area M2]"
                " [--max-area M2] [--area M2] [--max-sim-time S] [--objective NAME] [--path NAME]"
-               " [--camera NAME] [--no-semantic] [--start-clearance M] [--json FILE]\n";
+               " [--camera NAME] [--no-semantic] [--start-clearance M] [--json FILE]"
+               " [--camera-rate HZ] [--semantic-period S] [--nbv-log]\n";
   return 2;
 }
 
@@ -42,10 +87,15 @@ int main(int argc, char** argv) {
   double max_sim_time_s = 900.0;
   double start_clearance_m = 1.0;  // as scripts/demo.sh places the robot
   bool use_semantic = true;
+  std::optional<NbvLog> nbv_log;
   std::string json_path;
   bench::LoopConfig config;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
+    if (k == "--nbv-log") {
+      nbv_log.emplace();
+      continue;
+    }
     if (k == "--no-semantic") {
       use_semantic = false;
       continue;
@@ -128,6 +178,7 @@ int main(int argc, char** argv) {
                   collisions_seen, p.x_m, p.y_m, p.yaw_rad,
                   planner::PlannerStateName(loop.planner().state()));
     }
+    if (nbv_log) nbv_log->update(loop);
     if (loop.timeS() >= next_print) {
       const auto& st = loop.planner().status();
       const auto& target = loop.planner().target();
