@@ -182,9 +182,10 @@ int main(int argc, char** argv) {
     if (loop.timeS() >= next_print) {
       const auto& st = loop.planner().status();
       const auto& target = loop.planner().target();
-      std::printf("t=%6.1f s  %-12s info %9.1f  nbv %u/%u  gain %.1f score %.1f  %.1f m  (wall %.0f s)\n",
+      std::printf("t=%6.1f s  %-12s info %9.1f  known %9.0f  nbv %u/%u  gain %.1f score %.1f  "
+                  "%.1f m  (wall %.0f s)\n",
                   loop.timeS(), planner::PlannerStateName(st.state), st.total_information_nats,
-                  st.nbv_reached, st.nbv_targets, target ? target->gain : 0.0,
+                  st.known_voxels, st.nbv_reached, st.nbv_targets, target ? target->gain : 0.0,
                   target ? target->score : 0.0, loop.distanceM(), wall.elapsedMs() / 1000.0);
       std::fflush(stdout);
       next_print += 20.0;
