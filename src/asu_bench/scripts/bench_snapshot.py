@@ -33,12 +33,11 @@ def split_runs(sweep_out, fresh_dir):
 
     The runs are what bench_runs.load_runs reads (a run without its .json is unfinished); the
     scenes and their runs are the expected_runs of the run files."""
-    try:
-        runs = bench_runs.load_runs([sweep_out], fresh_dir)
-    except bench_report.ReportError:
-        if not glob.glob(os.path.join(sweep_out, "runs", "*.json")):
-            return [], [], 0  # no run finished yet
-        raise
+    if not glob.glob(os.path.join(sweep_out, "runs", "*.json")):
+        return [], [], 0  # no run finished yet
+    # load_runs takes the folder a fresh sweep would write into (OUT_DIR): one that does not
+    # exist, so that only sweep_out's runs are read.
+    runs = bench_runs.load_runs([sweep_out], fresh_dir)
     expected = runs[0].meta.get("expected_runs")
     for run in runs:
         if not isinstance(run.meta.get("expected_runs"), list):
@@ -62,17 +61,17 @@ def snapshot(sweep_out, results_dir):
         raise bench_report.ReportError("no %s" % runs_dir)
     with tempfile.TemporaryDirectory(prefix="bench_snapshot_") as tmp:
         complete, done, n_expected = split_runs(sweep_out, os.path.join(tmp, "none"))
-        bench_runs.copy_runs([r for r in done if scene_of(r.run_id) in complete],
-                             os.path.join(tmp, "complete"))
-        bench_runs.copy_runs([r for r in done if scene_of(r.run_id) not in complete],
-                             os.path.join(tmp, "pending"))
+        complete_runs = [r for r in done if scene_of(r.run_id) in complete]
+        pending_runs = [r for r in done if scene_of(r.run_id) not in complete]
+        bench_runs.copy_runs(complete_runs, os.path.join(tmp, "complete"))
+        bench_runs.copy_runs(pending_runs, os.path.join(tmp, "pending"))
         if complete:  # the report first: when it fails RESULTS_DIR is left as it was
             report_dir = os.path.join(tmp, "report")
             if bench_report.main(["--out", report_dir, os.path.join(tmp, "complete")]) != 0:
                 raise bench_report.ReportError("the report of the complete scenes failed")
         os.makedirs(results_dir, exist_ok=True)
         shutil.rmtree(os.path.join(results_dir, "in_progress"), ignore_errors=True)
-        if any(scene_of(r.run_id) not in complete for r in done):
+        if pending_runs:
             shutil.copytree(os.path.join(tmp, "pending", "runs"),
                             os.path.join(results_dir, "in_progress"))
         provenance = os.path.join(sweep_out, "provenance.txt")
