@@ -4,7 +4,8 @@
 //                       [--area M2] [--max-sim-time S] [--objective NAME] [--path NAME]
 //                       [--camera NAME] [--no-semantic] [--start-clearance M] [--json FILE]
 //                       [--camera-rate HZ] [--semantic-period S] [--nbv-log]
-// --nbv-log: a line per new target (where from, its gain = V + I, score, travel distance) and,
+// --nbv-log: a line per new target (where from, its gain = V + I, score, travel distance, the
+// best gain any reachable view had and the run's peak of it) and,
 // when the next one is chosen, what the field says of the previous view now (how much of the
 // gain the robot really collected).
 #include <cmath>
@@ -57,11 +58,13 @@ class NbvLog {
       last_time_s_ = loop.timeS();
       const double frontier_gain = planner.config().vsf.frontier_weight * last_frontier_;
       std::printf("t=%6.1f %6.1f m  nbv %u at (%.1f, %.1f) az %4.0f deg from (%.1f, %.1f): "
-                  "gain %.1f (V %.0f, I %.1f) score %.1f travel %.1f m\n",
+                  "gain %.1f (V %.0f, I %.1f) score %.1f travel %.1f m; best reachable gain "
+                  "%.1f, peak %.1f\n",
                   loop.timeS(), loop.distanceM(), targets_seen_, last_->x_m, last_->y_m,
                   last_->azimuth_rad * 180.0 / M_PI, p.x_m, p.y_m, last_->gain, last_frontier_,
                   last_->gain - frontier_gain, last_->score,
-                  planner.travel().distanceM(last_->x_m, last_->y_m));
+                  planner.travel().distanceM(last_->x_m, last_->y_m),
+                  planner.status().max_view_gain, planner.status().peak_view_gain);
     }
     std::fflush(stdout);
   }

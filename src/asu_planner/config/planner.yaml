@@ -23,4 +23,5 @@ stop_information: 150.0      # total remaining information (nats) that ends the 
 min_view_score: 1.0          # no view scoring this much: done
 stall_window_s: 120.0        # done when the remaining information fell and the known volume grew by less than
 stall_fraction: 0.02         #   stall_fraction in stall_window_s (0 = off)
+low_gain_fraction: 0.1       # done when for stall_window_s no reachable view's gain reached this share of the run's best (0 = off)
 control_rate_hz: 10.0

@@ -76,6 +76,9 @@ Status ExplorationConfig::validate() const {
     return Bad("stall_window_s", "must be > 0");
   }
   if (!(stall_fraction >= 0.0 && stall_fraction < 1.0)) return Bad("stall_fraction", "must be in [0, 1)");
+  if (!(low_gain_fraction >= 0.0 && low_gain_fraction < 1.0)) {
+    return Bad("low_gain_fraction", "must be in [0, 1)");
+  }
   if (!(map_timeout_s > 0.0)) return Bad("map_timeout_s", "must be > 0");
   if (!(start_free_radius_m >= 0.0 && start_free_radius_m <= 5.0)) {
     return Bad("start_free_radius_m", "must be in [0, 5] m");

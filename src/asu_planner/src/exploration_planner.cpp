@@ -235,6 +235,13 @@ bool ExplorationPlanner::planStillGood(double now_s) {
          gain_now >= config_.worthless_fraction * target_->gain;
 }
 
+bool ExplorationPlanner::gainsDiminished(double max_gain, double now_s) {
+  status_.max_view_gain = max_gain;
+  if (max_gain > status_.peak_view_gain) status_.peak_view_gain = max_gain;
+  if (max_gain >= config_.low_gain_fraction * status_.peak_view_gain) valuable_view_s_ = now_s;
+  return config_.low_gain_fraction > 0.0 && now_s - valuable_view_s_ >= config_.stall_window_s;
+}
+
 void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s,
                                 PlannerCommand* cmd) {
   ++status_.replans;
@@ -285,6 +292,18 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
     travel_ = TravelDistanceMap(safety_, robot, config_.lattice.cell_m);
     const NbvResult nbv = selector_.select(field_, travel_, robot, &safety_);
     t.nbv_ms += w.elapsedMs();
+    if (attempt == 0 && gainsDiminished(nbv.max_gain, now_s)) {
+      follower_.clear();
+      status_.stages = t;
+      target_.reset();
+      setState(PlannerState::kDone,
+               "for " + std::to_string(config_.stall_window_s) + " s no reachable view was "
+               "worth more than " + std::to_string(100.0 * config_.low_gain_fraction) +
+               "% of the best one of the run (" + std::to_string(status_.peak_view_gain) +
+               " nats; now " + std::to_string(nbv.max_gain) + ")",
+               cmd);
+      return;
+    }
     if (!nbv.best) {
       follower_.clear();
       status_.stages = t;

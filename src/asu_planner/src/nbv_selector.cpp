@@ -182,12 +182,19 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
     if (field_strategy) {
       for (int b = 0; b < bins; ++b) {
         if (!excluded_.empty() && isExcluded(p, b)) continue;
-        const double s = field.score(field.gain(p, b), d);
+        const double g = field.gain(p, b);
+        result.max_gain = std::max(result.max_gain, g);
+        const double s = field.score(g, d);
         if (!best || s > best->score || (s == best->score && d < best->travel_distance_m)) {
           best = MakeCandidate(field, p, b, s, d);
         }
       }
       continue;
+    }
+    for (int b = 0; b < bins; ++b) {
+      if (excluded_.empty() || !isExcluded(p, b)) {
+        result.max_gain = std::max(result.max_gain, field.gain(p, b));
+      }
     }
     ViewCandidate c;
     c.position = p;

@@ -175,6 +175,57 @@ TEST(ExplorationPlanner, NotDoneWhileTheKnownVolumeGrows) {
   EXPECT_FALSE(p.finished()) << p.status().reason;
 }
 
+// The room's cells were worth 1000 nats each; then the camera saw them (0.1 nats each, no
+// frontier; unknown space is worth nothing here): what is left (27 nats) stays above
+// stop_information, every view still scores above min_view_score and the stall rule is off, so
+// only the diminishing-gain rule can end the run.
+ExplorationPlanner PlannerWhoseRoomWasSeen(double low_gain_fraction, Pose2d* pose, double* pan) {
+  ExplorationConfig config;
+  config.initial_scan_rad = 0.0;
+  config.stall_fraction = 0.0;
+  config.stall_window_s = 30.0;
+  config.max_plan_age_s = 5.0;
+  config.low_gain_fraction = low_gain_fraction;
+  config.stop_information = 10.0;
+  config.nbv.min_view_score = 0.01;
+  config.weights.unknown_voxel_info_nats = 0.0;
+  ExplorationPlanner p(config);
+  FeedRoom(&p, 0.0, 1000.0f);
+  Drive(&p, pose, pan, 0.1, 10.0);
+  for (int cy = 0; cy < 30; ++cy) {
+    for (int cx = 0; cx < 30; ++cx) p.setGeometryCell(CellIndex(cx, cy, 0), 64, 16, 0, 0.1f);
+  }
+  return p;
+}
+
+TEST(ExplorationPlanner, DoneWhenNoReachableViewIsWorthAShareOfTheBestOne) {
+  Pose2d pose{3.0, 3.0, 0.0};
+  double pan = 0.0;
+  ExplorationPlanner p = PlannerWhoseRoomWasSeen(0.05, &pose, &pan);
+  EXPECT_FALSE(p.finished()) << p.status().reason;
+  const double peak = p.status().peak_view_gain;
+  EXPECT_GT(peak, 0.0);
+  Drive(&p, &pose, &pan, 10.1, 20.0);  // less than stall_window_s since the frontier went
+  EXPECT_FALSE(p.finished()) << p.status().reason;
+  EXPECT_GT(p.status().max_view_gain, 0.0);
+  EXPECT_LT(p.status().max_view_gain, 0.05 * peak);
+  Drive(&p, &pose, &pan, 30.1, 15.0);
+  EXPECT_EQ(p.state(), PlannerState::kDone);
+  EXPECT_NE(p.status().reason.find("no reachable view was worth more than 5.0"),
+            std::string::npos)
+      << p.status().reason;
+  EXPECT_EQ(p.status().peak_view_gain, peak);
+  EXPECT_GT(p.status().total_information_nats, p.config().stop_information);
+}
+
+TEST(ExplorationPlanner, LowGainFractionZeroKeepsExploring) {
+  Pose2d pose{3.0, 3.0, 0.0};
+  double pan = 0.0;
+  ExplorationPlanner p = PlannerWhoseRoomWasSeen(0.0, &pose, &pan);
+  Drive(&p, &pose, &pan, 10.1, 60.0);
+  EXPECT_FALSE(p.finished()) << p.status().reason;
+}
+
 TEST(ExplorationPlanner, NearestFrontierDrivesToTheFrontierUntilNoneIsLeft) {
   // A corridor 12 m x 3 m whose 2-D map is known up to x = 9 m; around the start, frontier voxels
   // of the 3-D map that no view clears (the maps never change here), as the floor and the space
@@ -247,6 +298,11 @@ TEST(ExplorationConfig, ValidateNamesTheField) {
   EXPECT_TRUE(c.validate().ok());
   c.worthless_fraction = 1.5;
   EXPECT_NE(c.validate().message().find("worthless_fraction"), std::string::npos);
+  c = ExplorationConfig();
+  c.low_gain_fraction = 1.0;
+  EXPECT_NE(c.validate().message().find("low_gain_fraction"), std::string::npos);
+  c.low_gain_fraction = -0.1;
+  EXPECT_NE(c.validate().message().find("low_gain_fraction"), std::string::npos);
   c = ExplorationConfig();
   c.lattice.azimuth_bins = 12;
   EXPECT_NE(c.validate().message().find("azimuth_bins"), std::string::npos);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -216,6 +217,48 @@ TEST(NbvSelector, ExcludedViewsAreNotChosenAgain) {
   ASSERT_TRUE(second.best);
   EXPECT_FALSE(second.best->position == first.best->position && second.best->bin == first.best->bin);
   EXPECT_LE(second.best->score, first.best->score);
+}
+
+// The largest gain over the views the robot can reach that have not been taken.
+double BestReachableGain(const ViewScoringField& field, const TravelDistanceMap& travel,
+                         const NbvSelector& selector) {
+  double best = 0.0;
+  for (const PositionIndex& p : field.positions()) {
+    const Eigen::Vector2d c = field.centerOf(p);
+    if (!std::isfinite(travel.distanceM(c.x(), c.y()))) continue;
+    for (int b = 0; b < field.config().azimuth_bins; ++b) {
+      if (!selector.isExcluded(p, b)) best = std::max(best, field.gain(p, b));
+    }
+  }
+  return best;
+}
+
+TEST(NbvSelector, MaxGainIsTheBestReachableGainWhateverTheStrategy) {
+  Strip s(MovementForm::kMultiply);
+  s.info.setSemantic(CellIndex(31, 1, 5), 30.f);  // the far object is worth more now
+  s.safety = Corridor();
+  const ViewScoringField field = s.field();
+  const TravelDistanceMap travel = s.travel();
+  for (NbvStrategy strategy : {NbvStrategy::kField, NbvStrategy::kNearestFrontier}) {
+    NbvConfig config;
+    config.strategy = strategy;
+    config.min_view_score = 0.01;
+    NbvSelector selector(config);
+    const NbvResult r = selector.select(field, travel, s.robot, &s.safety);
+    ASSERT_TRUE(r.best) << r.reason;
+    EXPECT_NEAR(r.max_gain, 30.0, 1e-6);
+    EXPECT_DOUBLE_EQ(r.max_gain, BestReachableGain(field, travel, selector));
+    // Taken views no longer count.
+    for (const PositionIndex& p : field.positions()) {
+      for (int b = 0; b < 36; ++b) {
+        if (field.gain(p, b) > 20.0) selector.excludeView(p, b);
+      }
+    }
+    const NbvResult later = selector.select(field, travel, s.robot, &s.safety);
+    EXPECT_DOUBLE_EQ(later.max_gain, BestReachableGain(field, travel, selector));
+    EXPECT_LT(later.max_gain, 20.0 + 1e-9);
+    EXPECT_GT(later.max_gain, 0.0);
+  }
 }
 
 TEST(NbvSelector, ReasonsWhenThereIsNoView) {

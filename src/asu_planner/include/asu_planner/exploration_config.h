@@ -41,6 +41,12 @@ struct ExplorationConfig {
   // room brings its own information), so the known volume must stall too. stall_fraction 0 = off.
   double stall_window_s = 120.0;
   double stall_fraction = 0.02;
+  // Diminishing returns: the run also ends when, for stall_window_s, no view the robot can reach
+  // was worth more than low_gain_fraction of the best view it could reach earlier in the run
+  // (gain V + I, before the movement term; the peak is usually the first plan's). Late in a run
+  // the remaining information still falls as re-observation firms up what was seen, without
+  // adding correct labels: the robot crosses the house for scraps. 0 = off.
+  double low_gain_fraction = 0.1;
   double worthless_fraction = 0.3;       // replan when the target's gain falls below this share
   double max_plan_age_s = 30.0;          // replan a plan older than this (new maps, new views)
   double replan_check_period_s = 1.0;    // how often the moving robot re-checks its plan

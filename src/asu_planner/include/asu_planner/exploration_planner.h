@@ -49,6 +49,8 @@ struct PlannerStatusReport {
   double total_information_nats = 0.0;
   double coverage_fraction = 0.0;
   double known_voxels = 0.0;  // voxels the information grid knows (observed volume)
+  double max_view_gain = 0.0;   // the best reachable view's gain at the last NBV selection
+  double peak_view_gain = 0.0;  // the largest max_view_gain of the run
   StageTimes stages;   // of the last replanning
   unsigned nbv_targets = 0, nbv_reached = 0, plans_failed = 0, recoveries = 0;
   unsigned replans = 0;  // replannings so far (each sets stages)
@@ -103,6 +105,9 @@ class ExplorationPlanner {
   void setState(PlannerState s, const std::string& reason, PlannerCommand* cmd);
   void replan(const Pose2d& pose, double pan_rad, double now_s, PlannerCommand* cmd);
   bool planStillGood(double now_s);
+  // Records the best reachable gain of this selection; true when none has been worth
+  // low_gain_fraction of the run's peak for stall_window_s.
+  bool gainsDiminished(double max_gain, double now_s);
   void updateTotals();
 
   ExplorationConfig config_;
@@ -131,6 +136,8 @@ class ExplorationPlanner {
     double time_s, information_nats, known_voxels;
   };
   std::vector<HistoryEntry> information_history_;  // per replanning
+  // When a reachable view last had a gain of at least low_gain_fraction of the run's peak.
+  double valuable_view_s_ = 0.0;
 };
 
 }  // namespace asu::planner

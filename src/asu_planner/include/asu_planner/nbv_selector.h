@@ -52,6 +52,10 @@ struct NbvResult {
   std::size_t views_considered = 0;  // safe, reachable, not blacklisted
   std::size_t views_unreachable = 0;
   std::size_t views_blacklisted = 0;
+  // The largest gain (V + I, before the movement term) of the views considered that have not
+  // been taken: what the best view left anywhere the robot can reach is worth, whatever the
+  // strategy chose (the exploration planner's diminishing-gain stop reads it).
+  double max_gain = 0.0;
   // Why there is no best view (empty when there is one).
   std::string reason;
 };
@@ -69,13 +73,13 @@ class NbvSelector {
   // where the model of what a view sees is more optimistic than the camera).
   void excludeView(const PositionIndex& position, int bin);
   std::size_t numExcludedViews() const { return excluded_.size(); }
+  bool isExcluded(const PositionIndex& position, int bin) const;
   void clearBlacklist() { blacklist_.clear(); }
   const std::vector<Eigen::Vector2d>& blacklisted() const { return blacklist_; }
   const NbvConfig& config() const { return config_; }
 
  private:
   bool isBlacklisted(const Eigen::Vector2d& xy_m) const;
-  bool isExcluded(const PositionIndex& position, int bin) const;
   NbvResult selectNearestFrontier(const ViewScoringField& field, const SafetyMap* safety,
                                   std::vector<ViewCandidate> candidates, NbvResult result) const;
   NbvConfig config_;

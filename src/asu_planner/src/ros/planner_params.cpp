@@ -73,6 +73,7 @@ Status LoadPlannerNodeParams(const ros::NodeHandle& nh, PlannerNodeParams* p) {
       ReadParam(nh, "stop_information", &c.stop_information, &e) &&
       ReadParam(nh, "stall_window_s", &c.stall_window_s, &e) &&
       ReadParam(nh, "stall_fraction", &c.stall_fraction, &e) &&
+      ReadParam(nh, "low_gain_fraction", &c.low_gain_fraction, &e) &&
       ReadParam(nh, "worthless_fraction", &c.worthless_fraction, &e) &&
       ReadParam(nh, "max_plan_age_s", &c.max_plan_age_s, &e) &&
       ReadParam(nh, "replan_check_period_s", &c.replan_check_period_s, &e) &&
