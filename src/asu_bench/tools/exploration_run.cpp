@@ -64,7 +64,7 @@ class NbvLog {
                   last_->azimuth_rad * 180.0 / M_PI, p.x_m, p.y_m, last_->gain, last_frontier_,
                   last_->gain - frontier_gain, last_->score,
                   planner.travel().distanceM(last_->x_m, last_->y_m),
-                  planner.status().max_view_gain, planner.status().peak_view_gain);
+                  planner.status().max_view_gain_nats, planner.status().peak_view_gain_nats);
     }
     std::fflush(stdout);
   }

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "asu_core/timing.h"
@@ -11,6 +12,13 @@ namespace asu::planner {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+
+// A number for a status reason: fixed, with the given decimals.
+std::string Num(double v, int decimals = 0) {
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  return buf;
+}
 
 InfoWeights WeightsFor(const ExplorationConfig& c) {
   InfoWeights w = c.weights;
@@ -143,7 +151,7 @@ PlannerCommand ExplorationPlanner::step(const Pose2d& pose, double pan_rad, doub
   if (now_s - grid_stamp_s_ > config_.map_timeout_s && status_.state != PlannerState::kInitialScan) {
     follower_.clear();
     setState(PlannerState::kWaiting, "stale maps: the obstacle map is " +
-                                         std::to_string(now_s - grid_stamp_s_) + " s old",
+                                         Num(now_s - grid_stamp_s_, 1) + " s old",
              &cmd);
     return cmd;
   }
@@ -236,9 +244,9 @@ bool ExplorationPlanner::planStillGood(double now_s) {
 }
 
 bool ExplorationPlanner::gainsDiminished(double max_gain, double now_s) {
-  status_.max_view_gain = max_gain;
-  if (max_gain > status_.peak_view_gain) status_.peak_view_gain = max_gain;
-  if (max_gain >= config_.low_gain_fraction * status_.peak_view_gain) valuable_view_s_ = now_s;
+  status_.max_view_gain_nats = max_gain;
+  if (max_gain > status_.peak_view_gain_nats) status_.peak_view_gain_nats = max_gain;
+  if (max_gain >= config_.low_gain_fraction * status_.peak_view_gain_nats) valuable_view_s_ = now_s;
   return config_.low_gain_fraction > 0.0 && now_s - valuable_view_s_ >= config_.stall_window_s;
 }
 
@@ -259,8 +267,8 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
     follower_.clear();
     status_.stages = t;
     setState(PlannerState::kDone,
-             "total remaining information " + std::to_string(status_.total_information_nats) +
-                 " nats is below stop_information " + std::to_string(config_.stop_information),
+             "total remaining information " + Num(status_.total_information_nats, 1) +
+                 " nats is below stop_information " + Num(config_.stop_information, 1),
              cmd);
     return;
   }
@@ -280,9 +288,9 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
     follower_.clear();
     status_.stages = t;
     setState(PlannerState::kDone,
-             "in " + std::to_string(now_s - then.time_s) + " s the remaining information (" +
-                 std::to_string(status_.total_information_nats) + " nats) fell and the known "
-                 "volume grew by less than " + std::to_string(100.0 * config_.stall_fraction) +
+             "in " + Num(now_s - then.time_s) + " s the remaining information (" +
+                 Num(status_.total_information_nats) + " nats) fell and the known "
+                 "volume grew by less than " + Num(100.0 * config_.stall_fraction, 1) +
                  "%: what is left is out of reach",
              cmd);
     return;
@@ -297,10 +305,9 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
       status_.stages = t;
       target_.reset();
       setState(PlannerState::kDone,
-               "for " + std::to_string(config_.stall_window_s) + " s no reachable view was "
-               "worth more than " + std::to_string(100.0 * config_.low_gain_fraction) +
-               "% of the best one of the run (" + std::to_string(status_.peak_view_gain) +
-               " nats; now " + std::to_string(nbv.max_gain) + ")",
+               "for " + Num(config_.stall_window_s) + " s no reachable view was worth more than " +
+                   Num(100.0 * config_.low_gain_fraction, 1) + "% of the best one of the run (" +
+                   Num(status_.peak_view_gain_nats) + " nats; now " + Num(nbv.max_gain) + ")",
                cmd);
       return;
     }

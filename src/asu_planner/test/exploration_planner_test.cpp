@@ -203,18 +203,18 @@ TEST(ExplorationPlanner, DoneWhenNoReachableViewIsWorthAShareOfTheBestOne) {
   double pan = 0.0;
   ExplorationPlanner p = PlannerWhoseRoomWasSeen(0.05, &pose, &pan);
   EXPECT_FALSE(p.finished()) << p.status().reason;
-  const double peak = p.status().peak_view_gain;
+  const double peak = p.status().peak_view_gain_nats;
   EXPECT_GT(peak, 0.0);
   Drive(&p, &pose, &pan, 10.1, 20.0);  // less than stall_window_s since the frontier went
   EXPECT_FALSE(p.finished()) << p.status().reason;
-  EXPECT_GT(p.status().max_view_gain, 0.0);
-  EXPECT_LT(p.status().max_view_gain, 0.05 * peak);
+  EXPECT_GT(p.status().max_view_gain_nats, 0.0);
+  EXPECT_LT(p.status().max_view_gain_nats, 0.05 * peak);
   Drive(&p, &pose, &pan, 30.1, 15.0);
   EXPECT_EQ(p.state(), PlannerState::kDone);
   EXPECT_NE(p.status().reason.find("no reachable view was worth more than 5.0"),
             std::string::npos)
       << p.status().reason;
-  EXPECT_EQ(p.status().peak_view_gain, peak);
+  EXPECT_EQ(p.status().peak_view_gain_nats, peak);
   EXPECT_GT(p.status().total_information_nats, p.config().stop_information);
 }
 

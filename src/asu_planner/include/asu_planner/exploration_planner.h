@@ -49,8 +49,8 @@ struct PlannerStatusReport {
   double total_information_nats = 0.0;
   double coverage_fraction = 0.0;
   double known_voxels = 0.0;  // voxels the information grid knows (observed volume)
-  double max_view_gain = 0.0;   // the best reachable view's gain at the last NBV selection
-  double peak_view_gain = 0.0;  // the largest max_view_gain of the run
+  double max_view_gain_nats = 0.0;   // the best reachable view's gain at the last NBV selection
+  double peak_view_gain_nats = 0.0;  // the largest max_view_gain_nats of the run
   StageTimes stages;   // of the last replanning
   unsigned nbv_targets = 0, nbv_reached = 0, plans_failed = 0, recoveries = 0;
   unsigned replans = 0;  // replannings so far (each sets stages)

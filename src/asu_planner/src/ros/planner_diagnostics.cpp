@@ -46,8 +46,8 @@ void PlannerDiagnostics::produce(diagnostic_updater::DiagnosticStatusWrapper& st
   stat.add("total_information_nats", report_.total_information_nats);
   // What the stop rules read: the known volume (stall) and the gains (diminishing returns).
   stat.add("known_voxels", report_.known_voxels);
-  stat.add("best_reachable_view_gain_nats", report_.max_view_gain);
-  stat.add("peak_view_gain_nats", report_.peak_view_gain);
+  stat.add("best_reachable_view_gain_nats", report_.max_view_gain_nats);
+  stat.add("peak_view_gain_nats", report_.peak_view_gain_nats);
   const std::uint64_t problems = std::accumulate(problems_.begin(), problems_.end(), std::uint64_t{0});
   using W = diagnostic_updater::DiagnosticStatusWrapper;
   if (report_.state == PlannerState::kStuck) {
