@@ -75,7 +75,9 @@ Status ExplorationConfig::validate() const {
   if (!(stall_window_s > 0.0) || !std::isfinite(stall_window_s)) {
     return Bad("stall_window_s", "must be > 0");
   }
-  if (!(stall_fraction >= 0.0 && stall_fraction < 1.0)) return Bad("stall_fraction", "must be in [0, 1)");
+  if (!(stall_fraction >= 0.0 && stall_fraction < 1.0)) {
+    return Bad("stall_fraction", "must be in [0, 1)");
+  }
   if (!(low_gain_fraction >= 0.0 && low_gain_fraction < 1.0)) {
     return Bad("low_gain_fraction", "must be in [0, 1)");
   }

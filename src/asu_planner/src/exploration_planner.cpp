@@ -2,23 +2,16 @@
 
 #include <cassert>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "asu_core/timing.h"
+#include "number_text.h"
 
 namespace asu::planner {
 
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-
-// A number for a status reason: fixed, with the given decimals.
-std::string Num(double v, int decimals = 0) {
-  char buf[48];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-  return buf;
-}
 
 InfoWeights WeightsFor(const ExplorationConfig& c) {
   InfoWeights w = c.weights;
@@ -123,7 +116,8 @@ void ExplorationPlanner::setState(PlannerState s, const std::string& reason,
 }
 
 void ExplorationPlanner::updateTotals() {
-  const double frontier = config_.vsf.frontier_weight * static_cast<double>(info_.numFrontierVoxels());
+  const double frontier =
+      config_.vsf.frontier_weight * static_cast<double>(info_.numFrontierVoxels());
   status_.total_information_nats = info_.totalKnownInformation(config_.weights) + frontier;
   // Coverage estimate: known voxels over the volume of the mapped floor's bounding box between
   // min_z_m and max_z_m (the robot cannot know the scene's true extent).
@@ -145,13 +139,15 @@ PlannerCommand ExplorationPlanner::step(const Pose2d& pose, double pan_rad, doub
   if (grid_pending_) rebuildSafety();
   // No map yet, or stale maps: wait (with the robot at rest).
   if (safety_.empty() || info_.cells().empty()) {
-    setState(PlannerState::kWaiting, safety_.empty() ? "no obstacle map yet" : "no occupancy information yet", &cmd);
+    setState(PlannerState::kWaiting,
+             safety_.empty() ? "no obstacle map yet" : "no occupancy information yet", &cmd);
     return cmd;
   }
-  if (now_s - grid_stamp_s_ > config_.map_timeout_s && status_.state != PlannerState::kInitialScan) {
+  if (now_s - grid_stamp_s_ > config_.map_timeout_s &&
+      status_.state != PlannerState::kInitialScan) {
     follower_.clear();
     setState(PlannerState::kWaiting, "stale maps: the obstacle map is " +
-                                         Num(now_s - grid_stamp_s_, 1) + " s old",
+                                         FixedText(now_s - grid_stamp_s_, 1) + " s old",
              &cmd);
     return cmd;
   }
@@ -267,8 +263,8 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
     follower_.clear();
     status_.stages = t;
     setState(PlannerState::kDone,
-             "total remaining information " + Num(status_.total_information_nats, 1) +
-                 " nats is below stop_information " + Num(config_.stop_information, 1),
+             "total remaining information " + FixedText(status_.total_information_nats, 1) +
+                 " nats is below stop_information " + FixedText(config_.stop_information, 1),
              cmd);
     return;
   }
@@ -288,9 +284,9 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
     follower_.clear();
     status_.stages = t;
     setState(PlannerState::kDone,
-             "in " + Num(now_s - then.time_s) + " s the remaining information (" +
-                 Num(status_.total_information_nats) + " nats) fell and the known "
-                 "volume grew by less than " + Num(100.0 * config_.stall_fraction, 1) +
+             "in " + FixedText(now_s - then.time_s) + " s the remaining information (" +
+                 FixedText(status_.total_information_nats) + " nats) fell and the known "
+                 "volume grew by less than " + FixedText(100.0 * config_.stall_fraction, 1) +
                  "%: what is left is out of reach",
              cmd);
     return;
@@ -305,9 +301,11 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
       status_.stages = t;
       target_.reset();
       setState(PlannerState::kDone,
-               "for " + Num(config_.stall_window_s) + " s no reachable view was worth more than " +
-                   Num(100.0 * config_.low_gain_fraction, 1) + "% of the best one of the run (" +
-                   Num(status_.peak_view_gain_nats) + " nats; now " + Num(nbv.max_gain) + ")",
+               "for " + FixedText(config_.stall_window_s) +
+                   " s no reachable view was worth more than " +
+                   FixedText(100.0 * config_.low_gain_fraction, 1) +
+                   "% of the best one of the run (" + FixedText(status_.peak_view_gain_nats) +
+                   " nats; now " + FixedText(nbv.max_gain) + ")",
                cmd);
       return;
     }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "asu_planner/panorama_rays.h"
+#include "number_text.h"
 
 namespace asu::planner {
 namespace {
@@ -13,12 +13,6 @@ constexpr double kTwoPi = 6.283185307179586;
 
 Status Bad(const std::string& field, const std::string& why) {
   return Status::Error("NbvConfig." + field + " " + why);
-}
-
-std::string Number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.4g", v);
-  return buf;
 }
 
 ViewCandidate MakeCandidate(const ViewScoringField& field, const PositionIndex& p, int bin,
@@ -179,23 +173,17 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
       continue;
     }
     result.views_considered += bins;
-    if (field_strategy) {
-      for (int b = 0; b < bins; ++b) {
-        if (!excluded_.empty() && isExcluded(p, b)) continue;
-        const double g = field.gain(p, b);
-        result.max_gain = std::max(result.max_gain, g);
-        const double s = field.score(g, d);
-        if (!best || s > best->score || (s == best->score && d < best->travel_distance_m)) {
-          best = MakeCandidate(field, p, b, s, d);
-        }
-      }
-      continue;
-    }
     for (int b = 0; b < bins; ++b) {
-      if (excluded_.empty() || !isExcluded(p, b)) {
-        result.max_gain = std::max(result.max_gain, field.gain(p, b));
+      if (!excluded_.empty() && isExcluded(p, b)) continue;
+      const double g = field.gain(p, b);
+      result.max_gain = std::max(result.max_gain, g);
+      if (!field_strategy) continue;
+      const double s = field.score(g, d);
+      if (!best || s > best->score || (s == best->score && d < best->travel_distance_m)) {
+        best = MakeCandidate(field, p, b, s, d);
       }
     }
+    if (field_strategy) continue;
     ViewCandidate c;
     c.position = p;
     c.travel_distance_m = d;
@@ -221,8 +209,8 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
     return result;
   }
   if (best->score < config_.min_view_score) {
-    result.reason = "no view with score >= min_view_score " + Number(config_.min_view_score) +
-                    " (best " + Number(best->score) + ")";
+    result.reason = "no view with score >= min_view_score " + ShortText(config_.min_view_score) +
+                    " (best " + ShortText(best->score) + ")";
     best.reset();
   }
   result.best = best;
@@ -292,7 +280,7 @@ NbvResult NbvSelector::selectNearestFrontier(const ViewScoringField& field, cons
   }
   result.reason = "no reachable view sees min_frontier_cells " +
                   std::to_string(config_.min_frontier_cells) + " frontier cells within " +
-                  Number(config_.frontier_reach_m) + " m (" + std::to_string(frontier.size()) +
+                  ShortText(config_.frontier_reach_m) + " m (" + std::to_string(frontier.size()) +
                   " on the 2-D map, " + std::to_string(frontier.size() - open.size()) +
                   " of them seen from reached views)";
   return result;
