@@ -190,6 +190,16 @@ def fmt(value, digits=1, scale=1.0):
     return "%.*f" % (digits, value * scale)
 
 
+def target_value_text(value, limit, digits=3):
+    """A target's value with the digits it needs: 3 decimals, more while the rounded value would
+    read as the limit itself (0.99966 against >= 1.0 prints 0.9997, not 1.000 FAIL)."""
+    if value is None or not math.isfinite(value) or limit is None:
+        return fmt(value, digits)
+    while digits < 6 and value != limit and round(value, digits) == round(limit, digits):
+        digits += 1
+    return fmt(value, digits)
+
+
 def table(rows_of_stats, averaged):
     """A table of paper Table 2's form: one row per (method, stats)."""
     head = ["Method", "Distance to 90% [m]", "Time to 90% [s]", "90% reached",
@@ -227,7 +237,8 @@ def write_report(summary, plots, path):
             "| Target | Value | Limit | Pass | Scenes |", "|---|---|---|---|---|"]
     for key, t in summary["targets"].items():
         out.append("| %s | %s | %s | %s | %d |" % (
-            key, fmt(t["value"], 3), "%s %s" % (t["op"], t["limit"]) if t["limit"] is not None
+            key, target_value_text(t["value"], t["limit"]),
+            "%s %s" % (t["op"], t["limit"]) if t["limit"] is not None
             else "(reported)", {True: "PASS", False: "FAIL", None: "-"}[t["pass"]], t["scenes"]))
     out += ["", "The 90% level of a scene is 0.9 x the most correctly labelled voxels any method "
             "reached there; a run that never reaches it counts its final distance and time "

@@ -214,6 +214,16 @@ class BenchReportTest(unittest.TestCase):
             with open(os.path.join(self.all_dir, "plots", name), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
+    def test_target_value_shows_the_digits_that_decide(self):
+        text = br.target_value_text
+        self.assertEqual(text(0.999664611536698, 1.0), "0.9997")  # not "1.000" beside FAIL
+        self.assertEqual(text(0.85004, 0.85), "0.85004")
+        self.assertEqual(text(0.8144336, 0.85), "0.814")
+        self.assertEqual(text(1.0, 1.0), "1.000")
+        self.assertEqual(text(18.6302, None), "18.630")
+        self.assertEqual(text(None, 0.85), "n/a")
+        self.assertEqual(text(0.9999999999, 1.0), "1.000000")  # at most 6 decimals
+
     def test_merge_is_identical_to_one_dir(self):
         a, b, merged = self.dir("shard_a"), self.dir("shard_b"), self.dir("merged")
         write_all(a, only_scenes=("house_s2", "bookstore"))
