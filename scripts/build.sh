@@ -8,6 +8,11 @@ WS="$ROOT/catkin_ws"
 if [[ ! -e "$WS/src/CMakeLists.txt" ]]; then
   ln -sf /usr/share/catkin/cmake/toplevel.cmake "$WS/src/CMakeLists.txt"
 fi
+# One build of the workspace at a time: two catkin_make runs in one build folder corrupt it.
+if [[ -z "${ASU_BUILD_LOCK_HELD:-}" ]] && command -v flock >/dev/null 2>&1; then
+  export ASU_BUILD_LOCK_HELD=1
+  exec flock "$WS/.build.lock" "$0" "$@"
+fi
 JOBS="${ASU_BUILD_JOBS:-2}"
 cd "$WS"
 catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
