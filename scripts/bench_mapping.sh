@@ -7,6 +7,7 @@
 # tests never need it.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+asu_usage_if_help "$@"
 JSON="$ROOT/out/bench_mapping.json"
 SEED=3
 FRAMES=300

@@ -6,6 +6,7 @@
 # possible), headless (no image subscribers), simulated seconds per wall second from /clock.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+asu_usage_if_help "$@"
 JSON="$ROOT/out/bench_sim.json"
 SEED=3
 while (($#)); do

@@ -11,6 +11,9 @@
 #   mkdir -p OUT/runs && cp RESULTS_DIR/runs/* OUT/runs/ && cp RESULTS_DIR/in_progress/* OUT/runs/
 #   scripts/bench_exploration.sh --out OUT
 set -euo pipefail
+case "${1:-}" in -h | --help)
+  awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
+esac
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if (($# != 2)); then sed -n 2,12p "$0" >&2; exit 2; fi
 # Debian's python3 (numpy, matplotlib), not a pyenv one first in PATH.

@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
-# Release build of the whole catkin workspace. Extra arguments go to catkin_make (e.g. a target).
+# Release build of the whole catkin workspace. Extra arguments go to catkin_make (e.g. a target):
+#   scripts/build.sh [TARGET...] [--force-cmake]
 set -euo pipefail
+case "${1:-}" in -h | --help)
+  awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
+esac
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # A pyenv or virtualenv python3 earlier in PATH breaks catkin (No module named 'catkin_pkg').
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"

@@ -56,3 +56,11 @@ asu_start_roscore() {
   echo "roscore did not come up (see $1)" >&2
   exit 1
 }
+
+# asu_usage_if_help "$@": with -h or --help first, prints the calling script's header comment (the
+# lines after the shebang up to the first line that is not a comment) on stdout and exits 0.
+asu_usage_if_help() {
+  case "${1:-}" in -h | --help) ;; *) return 0 ;; esac
+  awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"
+  exit 0
+}

@@ -2,6 +2,9 @@
 # Installs every dependency of the ASU workspace from Debian 12's own packages (apt only).
 # Idempotent: packages already present are skipped by apt. Uses sudo when not run as root.
 set -euo pipefail
+case "${1:-}" in -h | --help)
+  awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
+esac
 
 PACKAGES=(
   # build tools

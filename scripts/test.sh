@@ -3,6 +3,7 @@
 # tests, then runs every gtest and rostest through ctest. Exits non-zero when any test fails.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+asu_usage_if_help "$@"
 
 "$ROOT/scripts/setup.sh"
 "$ROOT/scripts/build.sh"

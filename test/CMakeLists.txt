@@ -11,3 +11,10 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(${t})
   endforeach()
 endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # Every command-line tool answers --help on stdout with exit 0 (tools/help_test.sh).
+  get_filename_component(REPO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. REALPATH)
+  add_test(NAME asu_tools_help
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/help_test.sh ${CATKIN_DEVEL_PREFIX} ${REPO_DIR})
+endif()

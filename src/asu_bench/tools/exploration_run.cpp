@@ -75,8 +75,8 @@ class NbvLog {
   double last_frontier_ = 0.0, last_distance_m_ = 0.0, last_time_s_ = 0.0;
 };
 
-int Usage() {
-  std::cerr << "usage: asu_exploration_run [--seed N] [--scene FILE] [--rooms N] [--min-area M2]"
+int Usage(std::ostream& out = std::cerr) {
+  out << "usage: asu_exploration_run [--seed N] [--scene FILE] [--rooms N] [--min-area M2]"
                " [--max-area M2] [--area M2] [--max-sim-time S] [--objective NAME] [--path NAME]"
                " [--camera NAME] [--no-semantic] [--start-clearance M] [--json FILE]"
                " [--camera-rate HZ] [--semantic-period S] [--nbv-log]\n";
@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
   bench::LoopConfig config;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
+    if (k == "-h" || k == "--help") return Usage(std::cout), 0;
     if (k == "--nbv-log") {
       nbv_log.emplace();
       continue;

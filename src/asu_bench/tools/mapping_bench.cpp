@@ -67,8 +67,20 @@ int main(int argc, char** argv) {
   double area_m2 = 150.0;
   int frames = 300;
   std::string json_path, dump_dir, mesh_path;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
+  constexpr char kUsage[] =
+      "usage: asu_mapping_bench [--seed N] [--area M2] [--frames N] [--json FILE]"
+      " [--dump-frames DIR] [--our-mesh FILE.ply]\n";
+  for (int i = 1; i < argc; i += 2) {
+    const std::string k = argv[i];
+    if (k == "-h" || k == "--help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "asu_mapping_bench: " << k << ": missing value\n" << kUsage;
+      return 2;
+    }
+    const std::string v = argv[i + 1];
     if (k == "--seed") seed = static_cast<std::uint32_t>(std::stoul(v));
     else if (k == "--area") area_m2 = std::stod(v);
     else if (k == "--frames") frames = std::stoi(v);
@@ -76,8 +88,7 @@ int main(int argc, char** argv) {
     else if (k == "--dump-frames") dump_dir = v;
     else if (k == "--our-mesh") mesh_path = v;
     else {
-      std::cerr << "usage: asu_mapping_bench [--seed N] [--area M2] [--frames N] [--json FILE]"
-                   " [--dump-frames DIR] [--our-mesh FILE.ply]\n";
+      std::cerr << kUsage;
       return 2;
     }
   }

@@ -35,8 +35,8 @@ double Percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
 }
 
-int Usage() {
-  std::cerr << "usage: asu_planner_bench [--seeds 1,2,3] [--area M2] [--warmup S] [--interval S]"
+int Usage(std::ostream& out = std::cerr) {
+  out << "usage: asu_planner_bench [--seeds 1,2,3] [--area M2] [--warmup S] [--interval S]"
                " [--replans N] [--model FILE.onnx] [--json FILE]\n";
   return 2;
 }
@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   std::string model_path = ASU_BENCH_DEFAULT_MODEL, json_path;
   for (int i = 1; i < argc; i += 2) {
     const std::string k = argv[i];
+    if (k == "-h" || k == "--help") return Usage(std::cout), 0;
     if (i + 1 >= argc) return Usage();
     const std::string v = argv[i + 1];
     try {

@@ -11,10 +11,13 @@
 
 namespace {
 
+constexpr char kUsage[] =
+    "usage: asu_volume_tool info FILE\n"
+    "       asu_volume_tool mesh FILE --out MESH.ply\n"
+    "info prints a TSDF volume file's header; mesh writes its surface as a PLY mesh.\n";
+
 int Usage() {
-  std::fprintf(stderr,
-               "usage: asu_volume_tool info FILE\n"
-               "       asu_volume_tool mesh FILE --out MESH.ply\n");
+  std::fputs(kUsage, stderr);
   return 2;
 }
 
@@ -27,6 +30,10 @@ int Fail(const asu::Status& s) {
 
 int main(int argc, char** argv) {
   using namespace asu::fusion;
+  if (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
   if (argc < 3) return Usage();
   const std::string command = argv[1], path = argv[2];
   std::string out;

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "asu_core/timing.h"
@@ -33,17 +34,41 @@ int main(int argc, char** argv) {
   double area_m2 = 150.0, sim_seconds = 60.0;
   int frames = 600;
   std::string json_path;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--seed") seed = static_cast<std::uint32_t>(std::stoul(v));
-    else if (k == "--area") area_m2 = std::stod(v);
-    else if (k == "--frames") frames = std::stoi(v);
-    else if (k == "--sim-seconds") sim_seconds = std::stod(v);
-    else if (k == "--json") json_path = v;
-    else {
-      std::cerr << "usage: asu_sim_bench [--seed N] [--area M2] [--frames N] [--sim-seconds S] [--json FILE]\n";
+  constexpr char kUsage[] =
+      "usage: asu_sim_bench [--seed N] [--area M2] [--frames N] [--sim-seconds S] [--json FILE]\n"
+      "Times the simulator on a generated house: generation, rendering per frame, physics per\n"
+      "simulated second (defaults: seed 3, 150 m^2, 600 frames, 60 s).\n";
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    if (k == "-h" || k == "--help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "asu_sim_bench: " << k << ": missing value or unknown option\n" << kUsage;
       return 2;
     }
+    const std::string v = argv[++i];
+    try {
+      std::size_t used = 0;
+      if (k == "--seed") seed = static_cast<std::uint32_t>(std::stoul(v, &used));
+      else if (k == "--area") area_m2 = std::stod(v, &used);
+      else if (k == "--frames") frames = std::stoi(v, &used);
+      else if (k == "--sim-seconds") sim_seconds = std::stod(v, &used);
+      else if (k == "--json") json_path = v, used = v.size();
+      else {
+        std::cerr << "asu_sim_bench: unknown option " << k << "\n" << kUsage;
+        return 2;
+      }
+      if (used != v.size()) throw std::invalid_argument(v);
+    } catch (const std::exception&) {
+      std::cerr << "asu_sim_bench: " << k << ": bad value '" << v << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (frames <= 0 || !(sim_seconds > 0.0) || !(area_m2 >= 0.0)) {
+    std::cerr << "asu_sim_bench: --frames and --sim-seconds must be > 0, --area >= 0\n";
+    return 2;
   }
   SceneRequest request;
   request.seed = seed;

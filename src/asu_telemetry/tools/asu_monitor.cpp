@@ -31,10 +31,11 @@ struct Options {
   double period_s = 0.5;  // refresh period
   int color = -1;         // -1: when stdout is a terminal
   double stale_after_s = 3.0;
+  bool help = false;
 };
 
-void Usage() {
-  std::fprintf(stderr,
+void Usage(std::FILE* out) {
+  std::fprintf(out,
                "usage: asu_monitor [--url URL] [--prefix ASU_] [--once [--wait S]] [--period S]\n"
                "                   [--color | --no-color] [--stale-after S]\n"
                "Live dashboard of the ASU_* LCM channels; Ctrl-C quits. --once listens "
@@ -74,6 +75,8 @@ bool ParseArgs(int argc, char** argv, Options* o) {
       o->color = 1;
     else if (a == "--no-color")
       o->color = 0;
+    else if (a == "-h" || a == "--help")
+      o->help = true;
     else
       ok = false;
     if (!ok) {
@@ -116,8 +119,12 @@ void Listen(lcm::LCM& lcm, double seconds) {
 int main(int argc, char** argv) {
   Options o;
   if (!ParseArgs(argc, argv, &o)) {
-    Usage();
+    Usage(stderr);
     return 2;
+  }
+  if (o.help) {
+    Usage(stdout);
+    return 0;
   }
   lcm::LCM lcm(o.url);
   if (!lcm.good()) {

@@ -7,8 +7,8 @@
 
 namespace {
 
-void Usage() {
-  std::fprintf(stderr,
+void Usage(std::FILE* out = stderr) {
+  std::fprintf(out,
                "usage: asu_report RUN.lcmlog [--bag RUN.bag] --out DIR [--no-plots]\n"
                "                  [--plotter plot_report.py] [--python /usr/bin/python3]\n"
                "Writes DIR/report.md, report.json, series.json and PNG plots (no display "
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     } else if (a == "--no-plots") {
       o.plots = false;
     } else if (a == "-h" || a == "--help") {
-      Usage();
+      Usage(stdout);
       return 0;
     } else if (!a.empty() && a[0] != '-' && o.log_path.empty()) {
       o.log_path = a;

@@ -6,6 +6,12 @@
 
 #include "asu_telemetry/synthetic_run.h"
 
+namespace {
+constexpr char kUsage[] =
+    "usage: asu_synthetic_run --out FILE.lcmlog [--duration S]\n"
+    "Writes the deterministic synthetic run (synthetic_run.h) as an LCM log; default 40 s.\n";
+}  // namespace
+
 int main(int argc, char** argv) {
   asu::telemetry::SyntheticRunConfig config;
   std::string out;
@@ -15,13 +21,16 @@ int main(int argc, char** argv) {
       out = argv[++i];
     } else if (a == "--duration" && i + 1 < argc) {
       config.duration_s = std::atof(argv[++i]);
+    } else if (a == "-h" || a == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
     } else {
-      std::fprintf(stderr, "usage: asu_synthetic_run --out FILE.lcmlog [--duration S]\n");
+      std::fprintf(stderr, "asu_synthetic_run: bad argument '%s'\n%s", a.c_str(), kUsage);
       return 2;
     }
   }
   if (out.empty()) {
-    std::fprintf(stderr, "usage: asu_synthetic_run --out FILE.lcmlog [--duration S]\n");
+    std::fputs(kUsage, stderr);
     return 2;
   }
   if (asu::Status s = asu::telemetry::WriteSyntheticRun(config, out); !s.ok()) {

@@ -115,6 +115,9 @@ int main(int argc, char** argv) {
       hours = std::atof(argv[++i]);
     } else if (a == "--with-plots") {
       with_plots = true;
+    } else if (a == "-h" || a == "--help") {
+      std::printf("usage: asu_telemetry_bench [--json FILE] [--hours H] [--with-plots]\n");
+      return 0;
     } else {
       std::fprintf(stderr, "usage: asu_telemetry_bench [--json FILE] [--hours H] [--with-plots]\n");
       return 2;
