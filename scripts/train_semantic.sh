@@ -5,9 +5,14 @@
 #   2. trains SemNet with PyTorch on the CPU (seeded),
 #   3. exports ONNX and accepts it only if OpenCV DNN reproduces torch (export.py).
 #   scripts/train_semantic.sh [--out DIR] [--data DIR] [--epochs N] [--seed N] [--install]
+#                             [--jobs N] [--shard i/n] [--device auto|cpu|cuda]
 #   scripts/train_semantic.sh --smoke      # the whole pipeline on a tiny dataset, in seconds (CI)
 # --install copies the accepted model to src/asu_semantic/model/semnet_v1.onnx (the shipped one).
-# Datasets are resumable: snapshots already written are kept.
+# Datasets are resumable: snapshots already written are kept. --jobs N runs N dataset processes
+# (default 2). --shard i/n exports only the i-th of n parts of every split's seeds (seed k of the
+# list when k mod n = i-1) and stops before training: run one shard per machine, copy the data
+# folders together, then run without --shard (existing snapshots are skipped) to train.
+# --device: training on a CUDA device when PyTorch sees one (auto, the default), same seed.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 PKG="$ROOT/src/asu_semantic"
@@ -19,6 +24,8 @@ SEED=1
 SMOKE=0
 INSTALL=0
 JOBS="${ASU_DATASET_JOBS:-2}"
+SHARD=""
+DEVICE=auto
 while (($#)); do
   case "$1" in
     --out) OUT="$2"; OUT_SET=1; shift 2 ;;
@@ -27,10 +34,26 @@ while (($#)); do
     --seed) SEED="$2"; shift 2 ;;
     --smoke) SMOKE=1; shift ;;
     --install) INSTALL=1; shift ;;
-    -h|--help) sed -n 2,10p "$0"; exit 0 ;;
+    --jobs) JOBS="$2"; shift 2 ;;
+    --shard) SHARD="$2"; shift 2 ;;
+    --device) DEVICE="$2"; shift 2 ;;
+    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
     *) echo "train_semantic.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
+if ! [[ "$JOBS" =~ ^[1-9][0-9]*$ ]]; then
+  echo "train_semantic.sh: --jobs must be a positive integer, not '$JOBS'" >&2; exit 2
+fi
+SHARD_I=1 SHARD_N=1
+if [[ -n "$SHARD" ]]; then
+  if ! [[ "$SHARD" =~ ^([1-9][0-9]*)/([1-9][0-9]*)$ ]] || ((BASH_REMATCH[1] > BASH_REMATCH[2])); then
+    echo "train_semantic.sh: --shard must be i/n with 1 <= i <= n, not '$SHARD'" >&2; exit 2
+  fi
+  SHARD_I=${BASH_REMATCH[1]} SHARD_N=${BASH_REMATCH[2]}
+fi
+case "$DEVICE" in auto|cpu|cuda) ;; *)
+  echo "train_semantic.sh: --device must be auto, cpu or cuda, not '$DEVICE'" >&2; exit 2 ;;
+esac
 if ((SMOKE && !OUT_SET)); then
   OUT="${OUT%/}_smoke"
 fi
@@ -55,7 +78,8 @@ out = []
 for part in sys.argv[1].split(','):
     a, _, b = part.partition('-')
     out += [str(s) for s in range(int(a), int(b or a) + 1)]
-print(' '.join(out))" "$seeds")
+i, n = int(sys.argv[2]), int(sys.argv[3])
+print(' '.join(s for k, s in enumerate(out) if k % n == i - 1))" "$seeds" "$SHARD_I" "$SHARD_N")
   local pids=() j=0
   for ((j = 0; j < JOBS; j++)); do
     local mine
@@ -85,7 +109,12 @@ else
   make_split val "$(split_field val seeds)" "$(split_field val frames)" "$(split_field val snapshots)"
   TRAIN_ARGS=(--epochs "$EPOCHS")
 fi
+if [[ -n "$SHARD" ]]; then
+  echo "shard $SHARD of the dataset written to $DATA (train without --shard once all are in)"
+  exit 0
+fi
 /usr/bin/python3 "$PKG/training/train.py" --data "$DATA" --out "$OUT" --seed "$SEED" "${TRAIN_ARGS[@]}" \
+  --device "$DEVICE" \
   2>&1 | tee "$OUT/train.log"
 /usr/bin/python3 "$PKG/training/export.py" --checkpoint "$OUT/checkpoint.pt" --onnx "$OUT/semnet.onnx" \
   --data "$DATA"

@@ -36,6 +36,10 @@ def parse_args(argv=None):
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--max-snapshots", type=int, default=0, help="use at most this many (0 = all)")
+    p.add_argument("--colour-augment", choices=("on", "off"), default="on",
+                   help="colour changes that keep the network from trusting our colours")
+    p.add_argument("--device", choices=("auto", "cpu", "cuda"), default="auto",
+                   help="auto: a CUDA device when PyTorch sees one")
     a = p.parse_args(argv)
     for name in ("epochs", "blocks_per_snapshot", "val_blocks_per_snapshot", "batch", "threads"):
         if getattr(a, name) <= 0:
@@ -61,9 +65,13 @@ class Cubes:
         return torch.from_numpy(x), self.target[idx]
 
 
-def augment(x, y, gen):
+def augment(x, y, gen, colour=True):
     """Random rotation by k*90 deg about z and mirror in x (the scenes have no preferred
-    orientation in the floor plane), and a brightness change of the colour channels."""
+    orientation in the floor plane), and, with colour, a change of the colour channels that keeps
+    the network from trusting the colours of our generator: every sample gets per-channel gains
+    (0.7-1.3) and an offset (+-0.08); with probability 0.4 its channels are permuted (another hue),
+    with 0.2 it is made grey (luminance), and with 0.15 its colour is taken away altogether (one
+    grey level for every observed voxel, as an untextured world renders)."""
     k = int(torch.randint(0, 4, (1,), generator=gen))
     if k:
         x = torch.rot90(x, k, dims=(3, 4))
@@ -71,21 +79,52 @@ def augment(x, y, gen):
     if int(torch.randint(0, 2, (1,), generator=gen)):
         x = torch.flip(x, dims=(4,))
         y = torch.flip(y, dims=(3,))
-    gain = 0.75 + 0.5 * torch.rand((x.shape[0], 1, 1, 1, 1), generator=gen)
-    obs = x[:, 1:2]
     x = x.clone()
-    x[:, 2:5] = ((x[:, 2:5] + 0.5) * gain).clamp(0.0, 1.0) * obs - 0.5 * obs
+    n = x.shape[0]
+    obs = x[:, 1:2]
+    rgb = x[:, 2:5] + 0.5
+    if colour:
+        gain = 0.7 + 0.6 * torch.rand((n, 3, 1, 1, 1), generator=gen)
+        offset = 0.16 * torch.rand((n, 1, 1, 1, 1), generator=gen) - 0.08
+        rgb = rgb * gain + offset
+        u = torch.rand((n, 3), generator=gen)
+        perms = torch.stack([torch.randperm(3, generator=gen) for _ in range(n)])
+        permute = u[:, 0] < 0.4
+        if permute.any():
+            rgb[permute] = torch.stack([rgb[i, perms[i]] for i in torch.nonzero(permute)[:, 0]])
+        grey = u[:, 1] < 0.2
+        if grey.any():
+            lum = (0.299 * rgb[grey, 0] + 0.587 * rgb[grey, 1] + 0.114 * rgb[grey, 2])
+            rgb[grey] = lum[:, None].expand(-1, 3, -1, -1, -1)
+        flat = u[:, 2] < 0.15
+        if flat.any():
+            level = 0.3 + 0.4 * torch.rand((int(flat.sum()), 1, 1, 1, 1), generator=gen)
+            rgb[flat] = level.expand(-1, 3, *rgb.shape[2:])
+    else:
+        rgb = rgb * (0.75 + 0.5 * torch.rand((n, 1, 1, 1, 1), generator=gen))
+    x[:, 2:5] = rgb.clamp(0.0, 1.0) * obs - 0.5 * obs
     return x.contiguous(), y.contiguous()
 
 
-def evaluate(model, cubes, batch):
+def pick_device(name):
+    """cpu, cuda, or auto (cuda when PyTorch sees a device). Training on CUDA uses the same seed
+    and data; its floating-point sums differ in the last bits, so the model is not byte-identical
+    to a CPU run, and the export check (OpenCV against torch) decides as on the CPU."""
+    if name == "auto":
+        name = "cuda" if torch.cuda.is_available() else "cpu"
+    if name == "cuda" and not torch.cuda.is_available():
+        raise SystemExit("train.py: --device cuda: PyTorch sees no CUDA device")
+    return torch.device(name)
+
+
+def evaluate(model, cubes, batch, device=torch.device("cpu")):
     model.eval()
     cm = np.zeros((NUM_CLASSES, NUM_CLASSES), dtype=np.int64)
     loss_sum, n = 0.0, 0
     with torch.no_grad():
         for i in range(0, len(cubes), batch):
             x, t = cubes.batch(range(i, min(i + batch, len(cubes))))
-            logits = model.logits(x)
+            logits = model.logits(x.to(device)).cpu()
             mask = t != data.IGNORE
             if mask.any():
                 loss_sum += float(F.cross_entropy(logits, t, ignore_index=data.IGNORE,
@@ -123,12 +162,14 @@ def main(argv=None):
     weights = data.class_weights(counts)
     print("class weights:", " ".join(f"{c}:{w:.2f}" for c, w in enumerate(weights) if w > 0))
 
-    model = SemNet()
+    device = pick_device(a.device)
+    print(f"device: {device}", flush=True)
+    model = SemNet().to(device)
     opt = torch.optim.AdamW(model.parameters(), lr=a.lr, weight_decay=a.weight_decay)
     steps_per_epoch = (len(xt) + a.batch - 1) // a.batch
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=a.lr, epochs=a.epochs,
                                                 steps_per_epoch=steps_per_epoch)
-    wt = torch.from_numpy(weights)
+    wt = torch.from_numpy(weights).to(device)
     gen = torch.Generator().manual_seed(a.seed)
     history, best = [], None
     for epoch in range(1, a.epochs + 1):
@@ -139,8 +180,9 @@ def main(argv=None):
         t_epoch = time.time()
         for i in range(0, len(xt), a.batch):
             idx = perm[i:i + a.batch].numpy()
-            x, y = augment(*xt.batch(idx), gen)
-            loss = F.cross_entropy(model.logits(x), y, weight=wt, ignore_index=data.IGNORE)
+            x, y = augment(*xt.batch(idx), gen, colour=a.colour_augment == "on")
+            loss = F.cross_entropy(model.logits(x.to(device)), y.to(device), weight=wt,
+                                   ignore_index=data.IGNORE)
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -149,7 +191,7 @@ def main(argv=None):
             nb += 1
             bar.update(len(idx), f"loss {loss_sum / nb:.3f}")
         bar.close()
-        val = evaluate(model, xv, 64)
+        val = evaluate(model, xv, 64, device)
         row = {"epoch": epoch, "train_loss": loss_sum / max(nb, 1), "val_loss": val["loss"],
                "val_voxel_accuracy": val["voxel_accuracy"], "val_mean_iou": val["mean_iou"],
                "seconds": time.time() - t_epoch}
@@ -159,7 +201,8 @@ def main(argv=None):
               f"({row['seconds']:.0f} s)", flush=True)
         if best is None or val["mean_iou"] > best["mean_iou"]:
             best = dict(val, epoch=epoch)
-            torch.save(model.state_dict(), os.path.join(a.out, "checkpoint.pt"))
+            torch.save({k: v.cpu() for k, v in model.state_dict().items()},
+                       os.path.join(a.out, "checkpoint.pt"))
         with open(os.path.join(a.out, "history.json"), "w") as f:
             json.dump(history, f, indent=1)
     summary = {"args": vars(a), "train_snapshots": [os.path.basename(f) for f in train_folders],
