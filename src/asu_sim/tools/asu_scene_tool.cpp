@@ -1,5 +1,6 @@
 // asu_scene_tool: generate, inspect, render and take ground truth from scenes without ROS.
 //   generate --seed N --out FILE [--area M2] [--rooms N] [--min-area M2] [--max-area M2]
+//            [--model-library DIR (Gazebo model folders)] [--library-fraction F (0.5)]
 //   info SCENE_OR_WORLD [--json OUT] [--class-map FILE]
 //   render SCENE --pose x,y,yaw,pan --out DIR [--noise none|gaussian|kinect] [--noise-seed N]
 //   ground-truth SCENE --out FILE.ply [--voxel-size M]
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -17,6 +19,7 @@
 #include "asu_core/timing.h"
 #include "asu_sim/frame_io.h"
 #include "asu_sim/ground_truth.h"
+#include "asu_sim/model_library_loader.h"
 #include "asu_sim/scene_io.h"
 #include "asu_sim/scene_source.h"
 #include "asu_sim/simulator.h"
@@ -28,6 +31,7 @@ using namespace asu::sim;
 
 constexpr const char* kUsage =
     "usage: asu_scene_tool generate --seed N --out FILE.yaml [--area M2] [--rooms N] [--min-area M2] [--max-area M2]\n"
+    "                                [--model-library DIR] [--library-fraction F]\n"
     "       asu_scene_tool info SCENE [--json OUT] [--class-map FILE]\n"
     "       asu_scene_tool render SCENE --pose x,y,yaw,pan --out DIR [--noise MODEL] [--noise-seed N]\n"
     "       asu_scene_tool ground-truth SCENE --out FILE.ply [--voxel-size M]\n"
@@ -112,11 +116,33 @@ int Generate(const Args& args) {
   if (args.has("max-area") && !ParseNumber(args.get("max-area"), &config.max_floor_area_m2)) {
     return Fail("generate: --max-area must be a number");
   }
+  if (args.has("library-fraction") &&
+      !ParseNumber(args.get("library-fraction"), &config.library_fraction)) {
+    return Fail("generate: --library-fraction must be a number");
+  }
+  if (args.has("model-library")) {
+    auto library = std::make_shared<ModelLibrary>();
+    std::vector<std::string> warnings;
+    if (Status s = LoadModelLibrary(args.get("model-library"), ModelLibraryOptions(), library.get(), &warnings);
+        !s.ok()) {
+      return Fail(s.message());
+    }
+    for (const std::string& w : warnings) std::cerr << "model library: " << w << "\n";
+    std::size_t triangles = 0;
+    for (const LibraryModel& m : library->models) triangles += m.triangles;
+    std::fprintf(stderr, "model library %s: %zu models, %zu triangles after decimation\n",
+                 args.get("model-library").c_str(), library->models.size(), triangles);
+    config.model_library = std::move(library);
+  }
   Scene scene;
   Stopwatch watch;
   if (Status s = GenerateHouse(config, static_cast<std::uint32_t>(seed), &scene); !s.ok()) return Fail(s.message());
   const double ms = watch.elapsedMs();
-  if (Status s = SaveScene(scene, args.get("out")); !s.ok()) return Fail(s.message());
+  if (config.model_library) {
+    int pieces = 0;
+    for (const SceneObject& o : scene.objects) pieces += o.name.find('/') != std::string::npos;
+    std::printf("%d library pieces, %zu triangles in the house\n", pieces, SceneTriangles(scene).size());
+  }  if (Status s = SaveScene(scene, args.get("out")); !s.ok()) return Fail(s.message());
   std::printf("generated %s: %zu rooms, %.1f m2, %zu objects, %zu parts in %.1f ms -> %s\n", scene.name.c_str(),
               scene.rooms.size(), scene.floor_area_m2, scene.objects.size(), scene.numParts(), ms,
               args.get("out").c_str());

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "asu_core/status.h"
+#include "asu_sim/model_library.h"
 #include "asu_sim/scene.h"
 
 namespace asu::sim {
@@ -24,6 +26,13 @@ struct HouseConfig {
   double robot_radius_m = 0.2;  // reachability is checked with this radius
   double clearance_m = 0.15;    // extra free margin kept around furniture on paths
   bool with_ceiling = true;
+  // --- Furniture that other people made (issue #19; see asu_sim/model_library.h). With a
+  // library, each piece of a class the library has is, with probability library_fraction, made
+  // from a random library model of that class instead (random scale within the model's range,
+  // random colours), placed by the same rules. nullptr: no library, houses exactly as without.
+  std::shared_ptr<const ModelLibrary> model_library;
+  double library_fraction = 0.5;  // in [0, 1]
+  // --- end of the library block.
   // Besides ranges: the area bounds must fit min_rooms..max_rooms rooms of 9 to 85 m^2, the door
   // must fit a 2.5 m room and pass the robot with its clearance, and walls may be at most twice
   // the robot radius thick (the free-space grid joins rooms through a doorway by growing them).

@@ -1,10 +1,13 @@
 // Furniture programs per room type, and FurnishHouse, which runs them room by room and then
-// spends what is left of the part budget on extras.
+// spends what is left of the part budget on extras. Every piece passes through the library
+// swapper (house_library.h) on its way to a placement strategy, so a library model takes the
+// piece's place in its group (a sofa's table, a table's chairs) and is placed by the same rules.
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include "house_furnisher.h"
+#include "house_library.h"
 
 namespace asu::sim::house {
 
@@ -29,9 +32,9 @@ struct RenderCost {
 
 constexpr int kGroupAttempts = 5;
 
-void PlaceDeskWithChair(RoomFurnisher* f, Rng* rng) {
-  const FurnitureModel desk = MakeDesk(rng);
-  const FurnitureModel chair = MakeOfficeChair(rng);
+void PlaceDeskWithChair(RoomFurnisher* f, Rng* rng, LibrarySwapper* lib) {
+  const FurnitureModel desk = (*lib)(MakeDesk(rng));
+  const FurnitureModel chair = (*lib)(MakeOfficeChair(rng));
   for (int attempt = 0; attempt < kGroupAttempts; ++attempt) {
     const RoomFurnisher::Checkpoint before = f->save();
     const auto pose = f->onAnyWall(desk);
@@ -45,62 +48,67 @@ void PlaceDeskWithChair(RoomFurnisher* f, Rng* rng) {
   }
 }
 
-void PlacePlant(RoomFurnisher* f, Rng* rng) {
-  const FurnitureModel plant = MakePlant(rng);
+void PlacePlant(RoomFurnisher* f, Rng* rng, LibrarySwapper* lib) {
+  const FurnitureModel plant = (*lib)(MakePlant(rng));
   if (Chance(rng, 0.5) && f->onAnyWall(plant)) return;
   f->anywhere(plant, true);
 }
 
-void PlaceArmchair(RoomFurnisher* f, Rng* rng) { f->anywhere(MakeArmchair(rng), true); }
+void PlaceArmchair(RoomFurnisher* f, Rng* rng, LibrarySwapper* lib) {
+  f->anywhere((*lib)(MakeArmchair(rng)), true);
+}
 
 // One extra piece of a kind that suits the room; plants are rarer, being the costliest to draw.
-void PlaceExtra(RoomFurnisher* f, const LayoutRoom& room, Rng* rng) {
+void PlaceExtra(RoomFurnisher* f, const LayoutRoom& room, Rng* rng, LibrarySwapper* lib) {
   const int pick = UniformInt(rng, 0, 5);
   if (pick == 0) {
-    PlacePlant(f, rng);
+    PlacePlant(f, rng, lib);
     return;
   }
   const bool first = pick <= 2, second = pick == 3;
   switch (room.type) {
     case RoomType::kLivingRoom:
       if (first) {
-        PlaceArmchair(f, rng);
+        PlaceArmchair(f, rng, lib);
       } else {
-        f->onAnyWall(second ? MakeBookshelf(rng) : MakeFloorLamp(rng));
+        f->onAnyWall(second ? (*lib)(MakeBookshelf(rng)) : (*lib)(MakeFloorLamp(rng)));
       }
       break;
     case RoomType::kKitchen:
-      f->onAnyWall(first ? MakeSideboard(rng)
-                         : (second ? MakeKitchenCounter(rng, 1.2) : MakeDresser(rng)));
+      f->onAnyWall(first ? (*lib)(MakeSideboard(rng))
+                         : (second ? (*lib)(MakeKitchenCounter(rng, 1.2))
+                                   : (*lib)(MakeDresser(rng))));
       break;
     case RoomType::kBedroom:
       if (first) {
-        PlaceArmchair(f, rng);
+        PlaceArmchair(f, rng, lib);
       } else {
-        f->onAnyWall(second ? MakeDresser(rng) : MakeFloorLamp(rng));
+        f->onAnyWall(second ? (*lib)(MakeDresser(rng)) : (*lib)(MakeFloorLamp(rng)));
       }
       break;
     case RoomType::kOffice:
-      f->onAnyWall(first ? MakeBookshelf(rng)
-                         : (second ? MakeFilingCabinet(rng) : MakeFloorLamp(rng)));
+      f->onAnyWall(first ? (*lib)(MakeBookshelf(rng))
+                         : (second ? (*lib)(MakeFilingCabinet(rng))
+                                   : (*lib)(MakeFloorLamp(rng))));
       break;
   }
 }
 
 // Extra pieces for large rooms, so that clutter grows with the floor area, while the house
 // stays within what the renderer is budgeted for.
-void PlaceExtras(RoomFurnisher* f, const LayoutRoom& room, RenderCost* cost, Rng* rng) {
+void PlaceExtras(RoomFurnisher* f, const LayoutRoom& room, RenderCost* cost, Rng* rng,
+                 LibrarySwapper* lib) {
   const int extras = std::max(0, static_cast<int>((room.interior_m.volume() - 15.0) / 12.0));
   for (int i = 0; i < extras && cost->withinBudget(); ++i) {
     const std::size_t before = f->objects().size();
-    PlaceExtra(f, room, rng);
+    PlaceExtra(f, room, rng, lib);
     for (std::size_t k = before; k < f->objects().size(); ++k) cost->add(f->objects()[k]);
   }
 }
 
-void FurnishLivingRoom(RoomFurnisher* f, Rng* rng) {
-  const FurnitureModel sofa = MakeSofa(rng, f->longestWallM() - 1.2);
-  const FurnitureModel table = MakeCoffeeTable(rng);
+void FurnishLivingRoom(RoomFurnisher* f, Rng* rng, LibrarySwapper* lib) {
+  const FurnitureModel sofa = (*lib)(MakeSofa(rng, f->longestWallM() - 1.2));
+  const FurnitureModel table = (*lib)(MakeCoffeeTable(rng));
   std::optional<Pose2d> sofa_pose, table_pose;
   for (int attempt = 0; attempt < kGroupAttempts; ++attempt) {
     const RoomFurnisher::Checkpoint before = f->save();
@@ -111,7 +119,7 @@ void FurnishLivingRoom(RoomFurnisher* f, Rng* rng) {
     if (table_pose || attempt + 1 == kGroupAttempts) break;
     f->restore(before);
   }
-  const FurnitureModel tv = MakeTelevision(rng);
+  const FurnitureModel tv = (*lib)(MakeTelevision(rng));
   if (sofa_pose) {
     // The television faces the sofa from the opposite wall, else from a side wall, never beside it.
     const int side = RoomFurnisher::sideOf(*sofa_pose);
@@ -122,14 +130,14 @@ void FurnishLivingRoom(RoomFurnisher* f, Rng* rng) {
       placed =
           f->onWall(tv, i < 4 ? opposite : (side + 1 + 2 * (i % 2)) % 4, std::nullopt).has_value();
     }
-    const FurnitureModel lamp = MakeFloorLamp(rng);
+    const FurnitureModel lamp = (*lib)(MakeFloorLamp(rng));
     const double s = Chance(rng, 0.5) ? 1.0 : -1.0;
     f->beside(lamp, *sofa_pose,
               {s * (sofa.half_m.x() + 0.06 + lamp.half_m.x()), -sofa.half_m.y() + lamp.half_m.y()},
               0.0);
     const int armchairs = UniformInt(rng, 0, 2);
     for (int i = 0; i < armchairs; ++i) {
-      const FurnitureModel chair = MakeArmchair(rng);
+      const FurnitureModel chair = (*lib)(MakeArmchair(rng));
       const double side_sign = i == 0 ? s : -s;
       if (table_pose &&
           f->facing(chair, *table_pose, table.half_m, {side_sign, 0.0}, 0.0, 0.45, 0.4))
@@ -139,17 +147,17 @@ void FurnishLivingRoom(RoomFurnisher* f, Rng* rng) {
   } else {
     f->onAnyWall(tv);
   }
-  if (Chance(rng, 0.7)) f->onAnyWall(MakeBookshelf(rng));
-  if (Chance(rng, 0.5)) f->onAnyWall(MakeSideboard(rng));
+  if (Chance(rng, 0.7)) f->onAnyWall((*lib)(MakeBookshelf(rng)));
+  if (Chance(rng, 0.5)) f->onAnyWall((*lib)(MakeSideboard(rng)));
   const int plants = UniformInt(rng, 1, 2);
-  for (int i = 0; i < plants; ++i) PlacePlant(f, rng);
+  for (int i = 0; i < plants; ++i) PlacePlant(f, rng, lib);
 }
 
-void FurnishBedroom(RoomFurnisher* f, Rng* rng) {
-  const FurnitureModel bed = MakeBed(rng, f->shortestWallM() - 1.3);
+void FurnishBedroom(RoomFurnisher* f, Rng* rng, LibrarySwapper* lib) {
+  const FurnitureModel bed = (*lib)(MakeBed(rng, f->shortestWallM() - 1.3));
   if (const auto bed_pose = f->onAnyWall(bed)) {
     std::optional<Pose2d> stand_pose;
-    const FurnitureModel stand = MakeNightStand(rng);
+    const FurnitureModel stand = (*lib)(MakeNightStand(rng));
     for (double s : {-1.0, 1.0}) {
       if (!Chance(rng, 0.85)) continue;
       const Eigen::Vector2d offset(s * (bed.half_m.x() + 0.06 + stand.half_m.x()),
@@ -157,7 +165,7 @@ void FurnishBedroom(RoomFurnisher* f, Rng* rng) {
       if (auto p = f->beside(stand, *bed_pose, offset, 0.0)) stand_pose = p;
     }
     if (stand_pose && Chance(rng, 0.5)) {
-      const FurnitureModel lamp = MakeFloorLamp(rng);
+      const FurnitureModel lamp = (*lib)(MakeFloorLamp(rng));
       const double s = Chance(rng, 0.5) ? 1.0 : -1.0;
       f->beside(
           lamp, *stand_pose,
@@ -165,18 +173,18 @@ void FurnishBedroom(RoomFurnisher* f, Rng* rng) {
           0.0);
     }
   }
-  if (Chance(rng, 0.85)) f->onAnyWall(MakeWardrobe(rng));
-  if (Chance(rng, 0.5)) f->onAnyWall(MakeDresser(rng));
-  if (Chance(rng, 0.3)) PlaceDeskWithChair(f, rng);
-  if (Chance(rng, 0.3)) PlaceArmchair(f, rng);
-  if (Chance(rng, 0.5)) PlacePlant(f, rng);
+  if (Chance(rng, 0.85)) f->onAnyWall((*lib)(MakeWardrobe(rng)));
+  if (Chance(rng, 0.5)) f->onAnyWall((*lib)(MakeDresser(rng)));
+  if (Chance(rng, 0.3)) PlaceDeskWithChair(f, rng, lib);
+  if (Chance(rng, 0.3)) PlaceArmchair(f, rng, lib);
+  if (Chance(rng, 0.5)) PlacePlant(f, rng, lib);
 }
 
 // A dining table and its chairs, on both long sides and maybe at the ends; one chair model for
 // the whole set. Accepted once at least two chairs stand at it.
-void PlaceDiningSet(RoomFurnisher* f, Rng* rng) {
-  const FurnitureModel table = MakeDiningTable(rng, f->shortestWallM() - 1.8);
-  const FurnitureModel chair = MakeDiningChair(rng);
+void PlaceDiningSet(RoomFurnisher* f, Rng* rng, LibrarySwapper* lib) {
+  const FurnitureModel table = (*lib)(MakeDiningTable(rng, f->shortestWallM() - 1.8));
+  const FurnitureModel chair = (*lib)(MakeDiningChair(rng));
   const int per_side = table.half_m.x() >= 0.8 ? 2 : 1;
   const bool ends[2] = {Chance(rng, 0.5), Chance(rng, 0.5)};
   for (int attempt = 0; attempt < kGroupAttempts; ++attempt) {
@@ -201,25 +209,27 @@ void PlaceDiningSet(RoomFurnisher* f, Rng* rng) {
   }
 }
 
-void FurnishKitchen(RoomFurnisher* f, Rng* rng) {
-  f->onAnyWall(MakeKitchenCounter(rng, f->longestWallM() - 0.6));
-  if (Chance(rng, 0.5)) f->onAnyWall(MakeKitchenCounter(rng, 0.5 * f->longestWallM()));
-  PlaceDiningSet(f, rng);
-  if (Chance(rng, 0.4)) f->onAnyWall(MakeSideboard(rng));
-  if (Chance(rng, 0.35)) f->onAnyWall(Chance(rng, 0.5) ? MakeWardrobe(rng) : MakeDresser(rng));
-  if (Chance(rng, 0.6)) PlacePlant(f, rng);
+void FurnishKitchen(RoomFurnisher* f, Rng* rng, LibrarySwapper* lib) {
+  f->onAnyWall((*lib)(MakeKitchenCounter(rng, f->longestWallM() - 0.6)));
+  if (Chance(rng, 0.5)) f->onAnyWall((*lib)(MakeKitchenCounter(rng, 0.5 * f->longestWallM())));
+  PlaceDiningSet(f, rng, lib);
+  if (Chance(rng, 0.4)) f->onAnyWall((*lib)(MakeSideboard(rng)));
+  if (Chance(rng, 0.35)) {
+    f->onAnyWall(Chance(rng, 0.5) ? (*lib)(MakeWardrobe(rng)) : (*lib)(MakeDresser(rng)));
+  }
+  if (Chance(rng, 0.6)) PlacePlant(f, rng, lib);
 }
 
-void FurnishOffice(RoomFurnisher* f, Rng* rng) {
-  PlaceDeskWithChair(f, rng);
-  if (Chance(rng, 0.2)) PlaceDeskWithChair(f, rng);
+void FurnishOffice(RoomFurnisher* f, Rng* rng, LibrarySwapper* lib) {
+  PlaceDeskWithChair(f, rng, lib);
+  if (Chance(rng, 0.2)) PlaceDeskWithChair(f, rng, lib);
   const int shelves = UniformInt(rng, 1, 2);
-  for (int i = 0; i < shelves; ++i) f->onAnyWall(MakeBookshelf(rng));
-  if (Chance(rng, 0.7)) f->onAnyWall(MakeFilingCabinet(rng));
-  if (Chance(rng, 0.6)) f->onAnyWall(MakeFloorLamp(rng));
-  if (Chance(rng, 0.3)) PlaceArmchair(f, rng);
-  if (Chance(rng, 0.3)) f->onAnyWall(MakeSideboard(rng));
-  if (Chance(rng, 0.6)) PlacePlant(f, rng);
+  for (int i = 0; i < shelves; ++i) f->onAnyWall((*lib)(MakeBookshelf(rng)));
+  if (Chance(rng, 0.7)) f->onAnyWall((*lib)(MakeFilingCabinet(rng)));
+  if (Chance(rng, 0.6)) f->onAnyWall((*lib)(MakeFloorLamp(rng)));
+  if (Chance(rng, 0.3)) PlaceArmchair(f, rng, lib);
+  if (Chance(rng, 0.3)) f->onAnyWall((*lib)(MakeSideboard(rng)));
+  if (Chance(rng, 0.6)) PlacePlant(f, rng, lib);
 }
 
 }  // namespace
@@ -257,25 +267,28 @@ Furnishing FurnishHouse(const HouseConfig& config, const HouseLayout& layout,
   // starves a room of its bed or table.
   RenderCost cost;
   for (const SceneObject& o : structure.objects) cost.add(o);
+  // Library pieces are counted in the cost like any other once placed (their meshes included).
+  LibrarySwapper swapper(config.model_library.get(), config.library_fraction, rng);
+  LibrarySwapper* lib = &swapper;
   for (std::size_t r = 0; r < rooms.size(); ++r) {
     switch (layout.rooms[r].type) {
       case RoomType::kLivingRoom:
-        FurnishLivingRoom(&rooms[r], rng);
+        FurnishLivingRoom(&rooms[r], rng, lib);
         break;
       case RoomType::kKitchen:
-        FurnishKitchen(&rooms[r], rng);
+        FurnishKitchen(&rooms[r], rng, lib);
         break;
       case RoomType::kBedroom:
-        FurnishBedroom(&rooms[r], rng);
+        FurnishBedroom(&rooms[r], rng, lib);
         break;
       case RoomType::kOffice:
-        FurnishOffice(&rooms[r], rng);
+        FurnishOffice(&rooms[r], rng, lib);
         break;
     }
     for (const SceneObject& o : rooms[r].objects()) cost.add(o);
   }
   for (std::size_t r = 0; r < rooms.size(); ++r) {
-    PlaceExtras(&rooms[r], layout.rooms[r], &cost, rng);
+    PlaceExtras(&rooms[r], layout.rooms[r], &cost, rng, lib);
   }
   Furnishing out;
   for (std::size_t r = 0; r < rooms.size(); ++r) {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "house_library.h"
+
 namespace asu::sim::house {
 
 namespace {
@@ -153,6 +155,8 @@ bool RoomFurnisher::place(const FurnitureModel& m, const Pose2d& pose) {
   const Footprint f = FootprintAt(m, pose);
   if (!fits(f)) return false;
   SceneObject object = InstantiateModel(m, pose);
+  // "lib:<model>" for library pieces; GenerateHouse names every object in the end.
+  if (!LibraryModelName(m).empty()) object.name = m.kind;
   FreeSpaceGrid g = grid_;
   for (const Part& p : object.parts) {
     MarkPartOccupied(p, nav_radius_m_, kRobotHeightM, &g);

@@ -118,6 +118,9 @@ Status HouseConfig::validate() const {
   if (!(wall_height_m > door_height_m + 0.05 && wall_height_m <= 5.0)) {
     return Bad("wall_height_m", "must exceed door_height_m + 0.05 and be <= 5", wall_height_m);
   }
+  if (!(library_fraction >= 0.0 && library_fraction <= 1.0)) {
+    return Bad("library_fraction", "must be in [0, 1]", library_fraction);
+  }
   return Status::Ok();
 }
 
@@ -195,7 +198,9 @@ Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene
   for (std::size_t i = 0; i < out.objects.size(); ++i) {
     SceneObject& o = out.objects[i];
     o.instance_id = static_cast<InstanceId>(i + 1);
-    o.name = std::string(ClassName(o.class_id)) + "_" + std::to_string(o.instance_id);
+    // Library pieces come as "lib:<model>" and are named "chair_12/ikea_folke_chair".
+    const std::string model = o.name.rfind("lib:", 0) == 0 ? "/" + o.name.substr(4) : "";
+    o.name = std::string(ClassName(o.class_id)) + "_" + std::to_string(o.instance_id) + model;
   }
   *scene = std::move(out);
   return Status::Ok();
