@@ -13,6 +13,7 @@
 #include "asu_core/timing.h"
 #include "asu_sim/house_generator.h"
 #include "asu_sim/navigability.h"
+#include "asu_sim/scene_io.h"
 
 namespace asu::sim {
 namespace {
@@ -191,6 +192,29 @@ TEST_F(PalLibraryTest, GeneratedHousesHoldLibraryPiecesAndStayReachable) {
               << SceneTriangles(s).size() << " triangles\n";
   }
   EXPECT_GE(used.size(), 8u) << "few distinct library models in 6 houses";
+}
+
+// Scene files hold the library meshes inline: a saved house loads back with every triangle.
+TEST_F(PalLibraryTest, HousesWithLibraryMeshesSurviveASceneFile) {
+  HouseConfig config;
+  config.model_library = std::make_shared<ModelLibrary>(loaded_->library);
+  config.library_fraction = 1.0;
+  Scene s, back;
+  ASSERT_TRUE(GenerateHouse(config, 11, &s).ok());
+  const std::string path =
+      (fs::temp_directory_path() / "asu_model_library_house_11.yaml").string();
+  ASSERT_TRUE(SaveScene(s, path).ok());
+  const Status loaded = LoadScene(path, &back);
+  fs::remove(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  ASSERT_EQ(back.objects.size(), s.objects.size());
+  int meshes = 0;
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    EXPECT_EQ(back.objects[i].name, s.objects[i].name);
+    for (const Part& p : s.objects[i].parts) meshes += p.shape == ShapeType::kMesh;
+  }
+  EXPECT_GT(meshes, 0);
+  EXPECT_EQ(SceneTriangles(back).size(), SceneTriangles(s).size());
 }
 
 // Small model folders written by the test.
