@@ -1,0 +1,82 @@
+// rosrun asu_recordings asu_rgbd_player _dir:=DIR [_format:=auto] [_rate:=1.0] ...: plays a
+// recorded RGB-D sequence on the camera topics in simulated time (see README.md).
+// rosrun asu_recordings asu_rgbd_player DIR --bag OUT.bag [options]: writes a rosbag instead
+// (no ROS master needed).
+#include <ros/ros.h>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "asu_recordings/ros/bag_export.h"
+#include "asu_recordings/ros/player_params.h"
+#include "asu_recordings/ros/rgbd_player.h"
+
+namespace {
+
+void LogPrepared(const asu::recordings::PreparedRecording& rec, std::ostream& out) {
+  const asu::PinholeCamera& c = rec.camera;
+  out << "asu_rgbd_player: " << rec.reader->describe() << "; playing frames [" << rec.first << ", "
+      << rec.end << "); intrinsics " << c.width_px << "x" << c.height_px << " fx " << c.fx_px
+      << " fy " << c.fy_px << " cx " << c.cx_px << " cy " << c.cy_px << "; map frame: "
+      << rec.map_source;
+  if (!rec.floor.message.empty()) out << " (" << rec.floor.message << ")";
+  const Eigen::Quaterniond q(rec.T_map_world.linear());
+  const asu::Vector3d t = rec.T_map_world.translation();
+  out << "; T_map_world = [" << t.x() << ", " << t.y() << ", " << t.z() << ", " << q.x() << ", "
+      << q.y() << ", " << q.z() << ", " << q.w() << "]\n";
+}
+
+int RunBag(const std::vector<std::string>& args) {
+  asu::recordings::PlayerConfig config;
+  std::string bag;
+  asu::recordings::PreparedRecording rec;
+  asu::Status s = asu::recordings::ParsePlayerArgs(args, &config, &bag);
+  if (s.ok()) s = asu::recordings::PrepareRecording(config, &rec);
+  if (!s.ok()) {
+    std::cerr << "asu_rgbd_player: " << s.message() << "\n";
+    return 1;
+  }
+  LogPrepared(rec, std::cerr);
+  if (rec.floor.message.size() > 0 && !rec.floor.found) {
+    std::cerr << "asu_rgbd_player: WARNING: " << rec.floor.message << "\n";
+  }
+  asu::recordings::PlaybackCounts counts;
+  s = asu::recordings::WriteRecordingBag(config, rec, bag, &counts);
+  if (!s.ok()) {
+    std::cerr << "asu_rgbd_player: " << s.message() << "\n";
+    return 1;
+  }
+  std::cerr << "asu_rgbd_player: wrote " << bag << ": " << counts.summary() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (const std::string& a : args) {
+    if (a == "--bag") return RunBag(args);
+  }
+  ros::init(argc, argv, "asu_rgbd_player");
+  ros::NodeHandle nh, nh_private("~");
+  asu::recordings::PlayerConfig config;
+  asu::recordings::PreparedRecording rec;
+  asu::Status s = asu::recordings::LoadPlayerParams(nh_private, &config);
+  if (s.ok()) s = asu::recordings::PrepareRecording(config, &rec);
+  if (!s.ok()) {
+    ROS_FATAL("asu_rgbd_player: %s", s.message().c_str());
+    return 1;
+  }
+  std::ostringstream line;
+  LogPrepared(rec, line);
+  ROS_INFO("%s", line.str().c_str());
+  if (!rec.floor.message.empty() && !rec.floor.found) {
+    ROS_WARN("asu_rgbd_player: %s; the map is %s. Give ~T_map_world to set it yourself.",
+             rec.floor.message.c_str(), rec.map_source.c_str());
+  }
+  asu::recordings::RgbdPlayer player(nh, config, std::move(rec));
+  const asu::recordings::PlaybackCounts counts = player.run();
+  return counts.published > 0 ? 0 : 1;
+}

@@ -1,0 +1,148 @@
+#include "asu_recordings/player_config.h"
+
+#include <sstream>
+
+namespace asu::recordings {
+namespace {
+
+// Reads the first frames that open and have a pose; their images set the size.
+Status FirstFrames(const PlayerConfig& config, const PreparedRecording& p, FloorSamples* samples,
+                   cv::Size* size) {
+  std::string last_error;
+  int used = 0;
+  *size = cv::Size(0, 0);
+  for (std::size_t i = p.first; i < p.end; ++i) {
+    const bool wanted = config.fit_floor && config.T_map_world.empty() &&
+                        used < config.floor.num_frames * config.floor.frame_stride;
+    if (size->width > 0 && !wanted) break;
+    if (i - p.first >= 300) break;  // a recording with no poses (or no readable frame) early on
+    RgbdFrame frame;
+    if (Status s = p.reader->read(i, &frame); !s.ok()) {
+      last_error = s.message();
+      continue;
+    }
+    if (size->width == 0) *size = frame.depth_m.size();
+    if (wanted && frame.has_pose) {
+      if (used % config.floor.frame_stride == 0) samples->add(frame, p.camera, config.floor);
+      ++used;
+    }
+  }
+  if (size->width == 0) {
+    return Status::Error("no frame of the recording could be read; the last error: " + last_error);
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status PlayerConfig::validate() const {
+  if (directory.empty()) return Status::Error("parameter ~dir is required (the recording's folder)");
+  RecordingFormat f;
+  if (format != "auto" && !ParseFormat(format, &f)) {
+    return Status::Error("parameter ~format: unknown '" + format + "' (auto, tum, redwood, 7scenes)");
+  }
+  if (!(rate > 0.0)) return Status::Error("parameter ~rate must be > 0");
+  if (depth_encoding != "32FC1" && depth_encoding != "16UC1") {
+    return Status::Error("parameter ~depth_encoding must be 32FC1 or 16UC1");
+  }
+  PinholeCamera c;
+  if (!CameraPreset(camera, RecordingFormat::kTum, &c)) {
+    return Status::Error("parameter ~camera: unknown preset '" + camera +
+                         "' (default, kinect, tum_fr1, tum_fr2, tum_fr3, icl_nuim, 7scenes)");
+  }
+  for (double v : {fx_px, fy_px, cx_px, cy_px}) {
+    if (!(v >= 0.0)) return Status::Error("parameters ~fx_px ~fy_px ~cx_px ~cy_px must be >= 0");
+  }
+  if (Status s = recording.validate(); !s.ok()) return Status::Error("parameter ~" + s.message());
+  if (!T_map_world.empty() && T_map_world.size() != 7) {
+    return Status::Error("parameter ~T_map_world must be 7 numbers: x y z qx qy qz qw");
+  }
+  if (T_map_world.size() == 7 &&
+      Eigen::Vector4d(T_map_world[3], T_map_world[4], T_map_world[5], T_map_world[6]).norm() < 1e-6) {
+    return Status::Error("parameter ~T_map_world: zero quaternion");
+  }
+  if (Status s = floor.validate(); !s.ok()) return Status::Error("parameter ~" + s.message());
+  if (map_frame.empty() || camera_frame.empty() || map_frame == camera_frame) {
+    return Status::Error("parameters ~map_frame and ~camera_frame must be two non-empty names");
+  }
+  if (start_frame < 0) return Status::Error("parameter ~start_frame must be >= 0");
+  if (max_frames < 0) return Status::Error("parameter ~max_frames must be >= 0 (0 = all)");
+  if (!(clock_step_s > 0.0 && clock_step_s <= 1.0)) {
+    return Status::Error("parameter ~clock_step_s must be in (0, 1]");
+  }
+  if (!(lead_in_s >= 0.0)) return Status::Error("parameter ~lead_in_s must be >= 0");
+  if (min_subscribers < 0) return Status::Error("parameter ~min_subscribers must be >= 0");
+  if (!(wait_for_subscribers_s >= 0.0)) {
+    return Status::Error("parameter ~wait_for_subscribers_s must be >= 0");
+  }
+  return Status::Ok();
+}
+
+std::string PlaybackCounts::summary() const {
+  std::ostringstream ss;
+  ss << published << " of " << total << " frames published";
+  if (without_pose > 0) ss << ", " << without_pose << " skipped without a pose";
+  if (unreadable > 0) ss << ", " << unreadable << " skipped unreadable (last: " << last_error << ")";
+  return ss.str();
+}
+
+Status PrepareRecording(const PlayerConfig& config, PreparedRecording* out) {
+  if (Status s = config.validate(); !s.ok()) return s;
+  PreparedRecording p;
+  RecordingFormat format;
+  if (config.format == "auto") {
+    if (Status s = DetectFormat(config.directory, &format); !s.ok()) return s;
+  } else {
+    ParseFormat(config.format, &format);
+  }
+  p.reader = MakeReader(format, config.recording);
+  if (Status s = p.reader->open(config.directory); !s.ok()) return s;
+  p.first = static_cast<std::size_t>(config.start_frame);
+  if (p.first >= p.reader->size()) {
+    return Status::Error("parameter ~start_frame " + std::to_string(config.start_frame) +
+                         " is past the recording's " + std::to_string(p.reader->size()) + " frames");
+  }
+  p.end = p.reader->size();
+  if (config.max_frames > 0) p.end = std::min(p.end, p.first + config.max_frames);
+  CameraPreset(config.camera, format, &p.camera);
+  const bool explicit_camera =
+      config.fx_px > 0.0 && config.fy_px > 0.0 && config.cx_px > 0.0 && config.cy_px > 0.0;
+  if (config.fx_px > 0.0) p.camera.fx_px = config.fx_px;
+  if (config.fy_px > 0.0) p.camera.fy_px = config.fy_px;
+  if (config.cx_px > 0.0) p.camera.cx_px = config.cx_px;
+  if (config.cy_px > 0.0) p.camera.cy_px = config.cy_px;
+
+  FloorSamples samples;
+  cv::Size size;
+  if (Status s = FirstFrames(config, p, &samples, &size); !s.ok()) return s;
+  if (!explicit_camera && (size.width != p.camera.width_px || size.height != p.camera.height_px)) {
+    std::ostringstream ss;
+    ss << "the images are " << size.width << "x" << size.height << " but the intrinsics preset '"
+       << config.camera << "' is for " << p.camera.width_px << "x" << p.camera.height_px
+       << ": give all of ~fx_px ~fy_px ~cx_px ~cy_px";
+    return Status::Error(ss.str());
+  }
+  p.camera.width_px = size.width;
+  p.camera.height_px = size.height;
+  if (Status s = p.camera.validate(); !s.ok()) return Status::Error("intrinsics: " + s.message());
+
+  if (!config.T_map_world.empty()) {
+    const auto& v = config.T_map_world;
+    p.T_map_world = MakeIsometry(Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond(v[6], v[3], v[4], v[5]));
+    p.map_source = "parameter ~T_map_world";
+  } else if (config.fit_floor) {
+    p.floor = FitFloor(samples, config.floor);
+    p.T_map_world = p.floor.T_map_world;
+    if (!p.floor.found && config.require_floor) {
+      return Status::Error("~require_floor is set and " + p.floor.message);
+    }
+    p.map_source = p.floor.found ? "floor fit" : "fallback (no floor): cameras' up along +z, "
+                                                 "z = 0 at the lowest surface seen";
+  } else {
+    p.map_source = "identity (the recording's world)";
+  }
+  *out = std::move(p);
+  return Status::Ok();
+}
+
+}  // namespace asu::recordings
