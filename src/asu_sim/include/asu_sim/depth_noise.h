@@ -1,5 +1,11 @@
-// Depth noise models: none, constant Gaussian (the paper: mu = 0, sigma = 0.03 m) or a
-// depth-dependent Kinect v1 model (sigma = k * z^2, Khoshelham & Elberink 2012). Seeded.
+// Depth noise models: none, constant Gaussian (the paper: mu = 0, sigma = 0.03 m), a
+// depth-dependent Kinect v1 model (sigma = k * z^2, Khoshelham & Elberink 2012), or the full
+// Kinect v1 sensor "kinect_v1": the same axial noise plus disparity quantisation and missing
+// returns (kinect_artifacts.h). Seeded.
+//
+// DepthNoise itself adds only the axial noise, for kinect_v1 too; the artefacts need the whole
+// frame (colour, neighbours) and the noise-free depth, so whoever renders applies them through
+// KinectSensor (kinect_sensor.h), as the Simulator and the dataset export do.
 #pragma once
 
 #include <cstddef>
@@ -8,19 +14,21 @@
 #include <vector>
 
 #include "asu_core/status.h"
+#include "asu_sim/kinect_artifacts.h"
 
 namespace asu::sim {
 
-enum class DepthNoiseModel { kNone, kGaussian, kKinect };
+enum class DepthNoiseModel { kNone, kGaussian, kKinect, kKinectV1 };
 
-// "none", "gaussian", "kinect".
+// "none", "gaussian", "kinect", "kinect_v1".
 const char* DepthNoiseModelName(DepthNoiseModel model);
 bool DepthNoiseModelFromName(const std::string& name, DepthNoiseModel* model);
 
 struct DepthNoiseConfig {
   DepthNoiseModel model = DepthNoiseModel::kGaussian;
   double sigma_m = 0.03;                // kGaussian: standard deviation
-  double kinect_sigma_per_m2 = 0.0028;  // kKinect: sigma = k * z^2 (0.0028 -> 2.8 cm at 3.2 m)
+  double kinect_sigma_per_m2 = 0.0028;  // kKinect, kKinectV1: sigma = k * z^2 (2.9 cm at 3.2 m)
+  KinectArtifactsConfig kinect_v1;      // kKinectV1: quantisation and dropouts
   std::uint64_t seed = 1;
   Status validate() const;
 };

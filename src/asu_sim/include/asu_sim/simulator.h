@@ -14,9 +14,11 @@
 
 namespace asu::sim {
 
+class KinectSensor;
+
 struct SimulatorConfig {
   RobotConfig robot;
-  RenderConfig render;
+  RenderConfig render;  // noise model kinect_v1: the renderer's frames pass through KinectSensor
   OdometryNoiseConfig odometry;
   double camera_rate_hz = 30.0;
   Status validate() const;
@@ -66,6 +68,7 @@ class Simulator {
   SimulatorConfig config_;
   std::unique_ptr<RobotPhysics> robot_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<KinectSensor> kinect_;  // the kinect_v1 artefacts, else null
   std::unique_ptr<WheelOdometry> odometry_;
   CameraFrame frame_;
   double time_offset_s_ = 0.0;

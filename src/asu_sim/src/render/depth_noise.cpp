@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "splitmix64.h"
+
 namespace asu::sim {
 
 namespace {
@@ -9,15 +11,6 @@ namespace {
 constexpr int kTableBits = 16;
 constexpr std::size_t kTableSize = std::size_t{1} << kTableBits;
 constexpr std::uint64_t kTableMask = kTableSize - 1;
-
-// splitmix64 (Steele, Lea & Flood 2014): one add and two multiply-xorshift rounds per 64 bits,
-// passes BigCrush, and any seed (even 0) gives a good stream.
-inline std::uint64_t SplitMix64(std::uint64_t* state) {
-  std::uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 double StandardNormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
@@ -88,13 +81,15 @@ const char* DepthNoiseModelName(DepthNoiseModel model) {
       return "gaussian";
     case DepthNoiseModel::kKinect:
       return "kinect";
+    case DepthNoiseModel::kKinectV1:
+      return "kinect_v1";
   }
   return "invalid";
 }
 
 bool DepthNoiseModelFromName(const std::string& name, DepthNoiseModel* model) {
-  for (DepthNoiseModel m :
-       {DepthNoiseModel::kNone, DepthNoiseModel::kGaussian, DepthNoiseModel::kKinect}) {
+  for (DepthNoiseModel m : {DepthNoiseModel::kNone, DepthNoiseModel::kGaussian,
+                            DepthNoiseModel::kKinect, DepthNoiseModel::kKinectV1}) {
     if (name == DepthNoiseModelName(m)) {
       *model = m;
       return true;
@@ -105,8 +100,8 @@ bool DepthNoiseModelFromName(const std::string& name, DepthNoiseModel* model) {
 
 Status DepthNoiseConfig::validate() const {
   if (model != DepthNoiseModel::kNone && model != DepthNoiseModel::kGaussian &&
-      model != DepthNoiseModel::kKinect) {
-    return Status::Error("model must be one of none, gaussian, kinect");
+      model != DepthNoiseModel::kKinect && model != DepthNoiseModel::kKinectV1) {
+    return Status::Error("model must be one of none, gaussian, kinect, kinect_v1");
   }
   if (!std::isfinite(sigma_m) || sigma_m < 0.0 || sigma_m > 1.0) {
     return Status::Error("sigma_m must be in [0, 1] m");
@@ -114,6 +109,9 @@ Status DepthNoiseConfig::validate() const {
   if (!std::isfinite(kinect_sigma_per_m2) || kinect_sigma_per_m2 < 0.0 ||
       kinect_sigma_per_m2 > 1.0) {
     return Status::Error("kinect_sigma_per_m2 must be in [0, 1] 1/m");
+  }
+  if (model == DepthNoiseModel::kKinectV1) {
+    if (Status s = kinect_v1.validate(); !s.ok()) return Status::Error("kinect_v1." + s.message());
   }
   return Status::Ok();
 }
@@ -125,9 +123,7 @@ DepthNoise::DepthNoise(const DepthNoiseConfig& config)
 
 void DepthNoise::reseed(std::uint64_t seed) {
   config_.seed = seed;
-  // One mixing round so that neighbouring seeds start far apart in the splitmix sequence.
-  std::uint64_t s = seed;
-  state_ = SplitMix64(&s);
+  state_ = SplitMixStateForSeed(seed);
 }
 
 void DepthNoise::apply(std::vector<float>* depth_m) { apply(depth_m->data(), depth_m->size()); }
@@ -141,7 +137,8 @@ void DepthNoise::apply(float* depth_m, std::size_t count) {
       AddNoise(normal_table_, &state_, depth_m, count, [sigma_m](float) { return sigma_m; });
       return;
     }
-    case DepthNoiseModel::kKinect: {
+    case DepthNoiseModel::kKinect:
+    case DepthNoiseModel::kKinectV1: {
       const float k = static_cast<float>(config_.kinect_sigma_per_m2);
       AddNoise(normal_table_, &state_, depth_m, count, [k](float z_m) { return k * z_m * z_m; });
       return;

@@ -55,7 +55,7 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   if (!ok) return Status::Error(e);
   if (!DepthNoiseModelFromName(noise_model, &render.noise.model)) {
     return Status::Error("parameter ~depth_noise_model: unknown model '" + noise_model +
-                         "' (none, gaussian, kinect)");
+                         "' (none, gaussian, kinect, kinect_v1)");
   }
   if (p->seed < 0) return Status::Error("parameter ~seed must be >= 0");
   if (!(p->real_time_factor >= 0.0) || !std::isfinite(p->real_time_factor)) {

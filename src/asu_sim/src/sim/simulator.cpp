@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "asu_sim/kinect_sensor.h"
+
 namespace asu::sim {
 
 Status SimulatorConfig::validate() const {
@@ -32,7 +34,8 @@ void Simulator::rebuild() {
   // Simulated time never runs backwards: a new robot starts at the time the old one reached.
   time_offset_s_ = timeS();
   robot_ = std::make_unique<RobotPhysics>(scene_, config_.robot, scene_.start_pose);
-  renderer_ = std::make_unique<Renderer>(scene_, config_.render);
+  renderer_ = std::make_unique<Renderer>(scene_, RendererConfigFor(config_.render));
+  kinect_ = MakeKinectSensor(config_.render);
   odometry_ = std::make_unique<WheelOdometry>(config_.robot.wheel_radius_m,
                                               config_.robot.wheel_separation_m, config_.odometry);
   odometry_->reset(scene_.start_pose, robot_->leftWheelAngleRad(), robot_->rightWheelAngleRad());
@@ -56,6 +59,7 @@ const CameraFrame& Simulator::renderNow() {
   frame_.T_map_optical =
       robot_->T_map_base() * T_base_pan(config_.robot, frame_.pan_rad) * T_pan_optical();
   renderer_->render(frame_.T_map_optical, &frame_.images);
+  if (kinect_) kinect_->apply(config_.render.camera, &frame_.images);
   return frame_;
 }
 

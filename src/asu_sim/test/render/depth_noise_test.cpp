@@ -166,8 +166,8 @@ TEST(DepthNoiseTest, TailPixelsAreNoisyAndSplitsAtFourPixelsKeepTheStream) {
 }
 
 TEST(DepthNoiseTest, NamesRoundTrip) {
-  for (DepthNoiseModel model :
-       {DepthNoiseModel::kNone, DepthNoiseModel::kGaussian, DepthNoiseModel::kKinect}) {
+  for (DepthNoiseModel model : {DepthNoiseModel::kNone, DepthNoiseModel::kGaussian,
+                                DepthNoiseModel::kKinect, DepthNoiseModel::kKinectV1}) {
     DepthNoiseModel parsed = DepthNoiseModel::kNone;
     ASSERT_TRUE(DepthNoiseModelFromName(DepthNoiseModelName(model), &parsed));
     EXPECT_EQ(parsed, model);
@@ -175,9 +175,22 @@ TEST(DepthNoiseTest, NamesRoundTrip) {
   EXPECT_STREQ(DepthNoiseModelName(DepthNoiseModel::kGaussian), "gaussian");
   EXPECT_STREQ(DepthNoiseModelName(DepthNoiseModel::kKinect), "kinect");
   EXPECT_STREQ(DepthNoiseModelName(DepthNoiseModel::kNone), "none");
+  EXPECT_STREQ(DepthNoiseModelName(DepthNoiseModel::kKinectV1), "kinect_v1");
   DepthNoiseModel parsed = DepthNoiseModel::kKinect;
   EXPECT_FALSE(DepthNoiseModelFromName("gauss", &parsed));
   EXPECT_EQ(parsed, DepthNoiseModel::kKinect);
+}
+
+// kinect_v1's axial part is the kinect model itself (its artefacts come from KinectArtifacts).
+TEST(DepthNoiseTest, KinectV1AddsTheKinectAxialNoise) {
+  std::vector<float> a(1001), b(1001);
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = b[i] = 0.5f + 0.004f * i;
+  DepthNoise kinect(Config(DepthNoiseModel::kKinect, 3));
+  DepthNoise kinect_v1(Config(DepthNoiseModel::kKinectV1, 3));
+  kinect.apply(&a);
+  kinect_v1.apply(&b);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
+  EXPECT_NE(a[500], 0.5f + 0.004f * 500);
 }
 
 TEST(DepthNoiseTest, ValidateRejectsBadValues) {
