@@ -3,9 +3,14 @@
 # src/asu_semantic/training/splits.json, surveyed like the training scenes (Release build):
 # online per-frame cost of incremental labelling, voxel accuracy and IoU when fully scanned,
 # objects, incremental against full inference on 50% / 75% overlapping inputs, OpenCV DNN
-# against onnxruntime on the same .onnx and cubes, and the AWS bookstore world.
-#   scripts/bench_semantic.sh [--json FILE] [--seeds A-B] [--model PATH] [-- BENCH_OPTIONS...]
-# Options after -- go to asu_semantic_bench (e.g. --frames 300, --window-pairs 2).
+# against onnxruntime on the same .onnx and cubes, the AWS bookstore world and every --world
+# (per-class IoU each, JSON "worlds" keyed by file name), and the held-out-model split (the test
+# houses furnished with the library models that splits.json "models" keeps out of training).
+#   scripts/bench_semantic.sh [--json FILE] [--seeds A-B] [--model PATH] [--world FILE]...
+#                             [--model-library DIR|none] [-- BENCH_OPTIONS...]
+# Options after -- go to asu_semantic_bench (e.g. --frames 300, --window-pairs 2, --world-frames).
+# The bookstore is read from ../shared/worlds (reported skipped when absent); --model-library
+# defaults to ../shared/models/pal_furniture (the split is skipped when it or the split is absent).
 # onnxruntime (PyPI) is installed into a virtual environment under out/ on first use; the tests
 # never need it. The targets are checked and printed; the script exits 0 whatever they say.
 # ASU_SKIP_BUILD=1 skips the build when the program is built already; ASU_SEMANTIC_BENCH=PATH
@@ -17,13 +22,19 @@ JSON="$ROOT/out/bench_semantic.json"
 SEEDS=""
 MODEL="$PKG/model/semnet_v1.onnx"
 EXTRA=()
+WORLDS=()
+LIBRARY="$ROOT/../shared/models/pal_furniture"
 while (($#)); do
   case "$1" in
     --json) JSON="$2"; shift 2 ;;
     --seeds) SEEDS="$2"; shift 2 ;;
     --model) MODEL="$2"; shift 2 ;;
+    --world)
+      if [[ ! -f "$2" ]]; then echo "bench_semantic.sh: --world $2: no such file" >&2; exit 2; fi
+      WORLDS+=(--world "$2"); shift 2 ;;
+    --model-library) LIBRARY="$2"; shift 2 ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n 2,13p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
     *) echo "bench_semantic.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -55,8 +66,23 @@ trap 'rm -rf "$WORK"' EXIT
 # Both engines read one copy of the model, so a model installed meanwhile changes neither run.
 cp "$MODEL" "$WORK/model.onnx"
 BOOKSTORE="$ROOT/../shared/worlds/aws_bookstore/worlds/bookstore.world"
+# The held-out models: splits.json "models" "heldout" (a list or "a,b,c"), in the library folder.
+HELDOUT=()
+if [[ "$LIBRARY" != none && -d "$LIBRARY" ]]; then
+  NAMES=$(/usr/bin/python3 -c "
+import json, sys
+m = json.load(open(sys.argv[1])).get('models', {}).get('heldout', [])
+print(m if isinstance(m, str) else ','.join(m))" "$PKG/training/splits.json")
+  if [[ -n "$NAMES" ]]; then
+    HELDOUT=(--model-library "$LIBRARY" --heldout-models "$NAMES")
+  else
+    echo "bench_semantic.sh: splits.json has no models.heldout: held-out-model split skipped"
+  fi
+else
+  echo "bench_semantic.sh: model library $LIBRARY absent: held-out-model split skipped"
+fi
 "$BENCH" --seeds "$SEEDS" --model "$WORK/model.onnx" --json "$WORK/ours.json" \
-  --dump-cubes "$WORK/cubes" --bookstore "$BOOKSTORE" "${EXTRA[@]}"
+  --dump-cubes "$WORK/cubes" --bookstore "$BOOKSTORE" "${WORLDS[@]}" "${HELDOUT[@]}" "${EXTRA[@]}"
 OMP_NUM_THREADS=1 "$VENV/bin/python" "$PKG/scripts/onnxruntime_peer.py" \
   --cubes "$WORK/cubes" --model "$WORK/model.onnx" --json "$WORK/peer.json"
 /usr/bin/python3 - "$WORK/ours.json" "$WORK/peer.json" "$JSON" "$MODEL" <<'PY'
@@ -85,9 +111,23 @@ ours["targets"] = {k: {"comparison": op, "target": t, "verdict": verdicts[k]} fo
 print("  %-26s %10s" % ("online_voxel_accuracy", "%.4g" % ours["online_voxel_accuracy"]))
 print("  %-26s %10s  (%d of %d)" % ("objects_identified", "%.4g" % (ours["objects_identified"] /
       max(1, ours["objects_total"])), ours["objects_identified"], ours["objects_total"]))
-b = ours.get("bookstore_voxel_accuracy")
-print("  %-26s %10s" % ("bookstore_voxel_accuracy",
-      "skipped: " + ours.get("bookstore_skipped", "") if b is None else "%.4g" % b))
+def reported(key, skipped_key):
+    v = ours.get(key)
+    print("  %-36s %10s" % (key, "skipped: " + str(ours.get(skipped_key, "")) if v is None
+                            else "%.4g" % v))
+for key in ("bookstore_voxel_accuracy", "bookstore_mean_iou"):
+    reported(key, "bookstore_skipped")
+for key in ("heldout_models_voxel_accuracy", "heldout_models_mean_iou",
+            "heldout_models_object_voxel_accuracy"):
+    reported(key, "heldout_models_skipped")
+for name, w in ours.get("worlds", {}).items():
+    if "skipped" in w:
+        print("  world %s: skipped (%s)" % (name, w["skipped"]))
+        continue
+    ious = ", ".join("%s %.2f" % (c, v) for c, v in w["per_class_iou"].items() if v is not None)
+    print("  world %s: accuracy %.4g, mIoU %.4g, %d voxels, load skipped %d, warnings %d\n"
+          "    IoU: %s" % (name, w["voxel_accuracy"], w["mean_iou"], w["voxels"],
+                         w["load_skipped"], w["load_warnings"], ious))
 print("  OpenCV %.3f ms/block vs onnxruntime %s %.3f ms/block (1 thread, batch 64): OpenCV/ORT time "
       "%.2f; max abs logit diff %.3g" % (ours["opencv_ms_per_block"], ours["onnxruntime_version"],
       ours["onnxruntime_ms_per_block"], ours["opencv_over_onnxruntime_time"],

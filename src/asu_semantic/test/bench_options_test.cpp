@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 
 namespace asu::semantic {
@@ -47,6 +48,88 @@ TEST(BenchOptions, ParsesAndNamesTheBadOption) {
   EXPECT_NE(s.message().find("--colour"), std::string::npos) << s.message();
   s = Parse({"--seeds", "x"}, &o);
   EXPECT_NE(s.message().find("--seeds"), std::string::npos) << s.message();
+}
+
+std::string TempFile(const std::string& dir_name, const std::string& file_name) {
+  const std::string dir =
+      ::testing::TempDir() + "/" + dir_name + "_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + file_name;
+  std::ofstream(path) << "x";
+  return path;
+}
+
+TEST(BenchOptions, WorldsRepeatAndMissingFilesAreNamed) {
+  const std::string a = TempFile("worlds_a", "shop.world");
+  const std::string b = TempFile("worlds_b", "flat.yaml");
+  const std::string a_again = TempFile("worlds_b", "shop.world");  // same name, other file
+  BenchOptions o;
+  ASSERT_TRUE(Parse({"--world", a.c_str(), "--world-frames", "40", "--world", b.c_str()}, &o).ok());
+  ASSERT_EQ(o.worlds.size(), 2u);
+  EXPECT_EQ(o.worlds[0].path, a);
+  EXPECT_EQ(o.worlds[0].key, "shop.world");
+  EXPECT_EQ(o.worlds[1].key, "flat.yaml");
+  EXPECT_TRUE(o.worlds[1].alias.empty());
+  EXPECT_EQ(o.world_frames, 40);
+  BenchOptions old;
+  ASSERT_TRUE(Parse({"--bookstore-frames", "30"}, &old).ok());
+  EXPECT_EQ(old.world_frames, 30);
+
+  BenchOptions m;
+  Status s = Parse({"--world", a.c_str(), "--world", "/nonexistent/mall.world"}, &m);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("--world /nonexistent/mall.world"), std::string::npos) << s.message();
+  BenchOptions twice;
+  s = Parse({"--world", a.c_str(), "--world", a_again.c_str()}, &twice);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find(a_again), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("shop.world"), std::string::npos) << s.message();
+}
+
+TEST(BenchOptions, TheBookstoreComesFirstAndOnce) {
+  const std::string store = TempFile("worlds_store", "bookstore.world");
+  const std::string other = TempFile("worlds_store", "flat.yaml");
+  BenchOptions o;
+  o.bookstore_path = store;
+  ASSERT_TRUE(Parse({"--world", other.c_str(), "--world", store.c_str()}, &o).ok());
+  std::vector<BenchWorld> worlds;
+  ASSERT_TRUE(BenchWorlds(o, &worlds).ok());
+  ASSERT_EQ(worlds.size(), 2u);  // the bookstore given again as --world is the same entry
+  EXPECT_EQ(worlds[0].key, "bookstore.world");
+  EXPECT_EQ(worlds[0].alias, "bookstore");
+  EXPECT_EQ(worlds[1].key, "flat.yaml");
+  // A missing default bookstore is still listed (the run reports it skipped); none drops it.
+  o.worlds.pop_back();
+  o.bookstore_path = "/nonexistent/bookstore.world";
+  ASSERT_TRUE(BenchWorlds(o, &worlds).ok());
+  ASSERT_EQ(worlds.size(), 2u);
+  EXPECT_EQ(worlds[0].path, "/nonexistent/bookstore.world");
+  EXPECT_EQ(worlds[0].alias, "bookstore");
+  o.bookstore_path = "/elsewhere/flat.yaml";  // another file of the same name as a --world
+  EXPECT_FALSE(BenchWorlds(o, &worlds).ok());
+  o.bookstore_path = "none";
+  ASSERT_TRUE(BenchWorlds(o, &worlds).ok());
+  EXPECT_EQ(worlds.size(), 1u);
+  EXPECT_EQ(worlds[0].key, "flat.yaml");
+}
+
+TEST(BenchOptions, HeldoutModelsNeedTheLibrary) {
+  const std::string library = ::testing::TempDir() + "/library_" + std::to_string(::getpid());
+  std::filesystem::create_directories(library);
+  BenchOptions o;
+  ASSERT_TRUE(Parse({"--model-library", library.c_str(), "--heldout-models", "sofa,tv"}, &o).ok());
+  EXPECT_EQ(o.model_library_dir, library);
+  EXPECT_EQ(o.heldout_models, (std::vector<std::string>{"sofa", "tv"}));
+  BenchOptions p;
+  Status s = Parse({"--heldout-models", "sofa"}, &p);
+  EXPECT_NE(s.message().find("--model-library"), std::string::npos) << s.message();
+  BenchOptions q;
+  s = Parse({"--model-library", library.c_str()}, &q);
+  EXPECT_NE(s.message().find("--heldout-models"), std::string::npos) << s.message();
+  s = Parse({"--model-library", "/nonexistent/models", "--heldout-models", "tv"}, &p);
+  EXPECT_NE(s.message().find("/nonexistent/models"), std::string::npos) << s.message();
+  s = Parse({"--model-library", library.c_str(), "--heldout-models", "sofa,,tv"}, &p);
+  EXPECT_NE(s.message().find("--heldout-models"), std::string::npos) << s.message();
 }
 
 TEST(BenchOptions, TestSeedsOfTheShippedSplits) {

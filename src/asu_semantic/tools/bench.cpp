@@ -9,7 +9,11 @@
 //   3. Incremental against full inference on window pairs of the final volume (bench_windows.h).
 //   4. --dump-cubes DIR: cubes, OpenCV logits and OpenCV's 1-thread time for the onnxruntime peer
 //      (bench_cubes.h), from the last house.
-//   5. The AWS bookstore world (real geometry): voxel accuracy when fully scanned.
+//   5. Foreign worlds (bench_worlds.h): the AWS bookstore (real geometry) and every --world,
+//      surveyed whole, labelled once, scored: accuracy, mIoU, IoU per class.
+//   6. --model-library DIR --heldout-models a,b,c: the test houses again, furnished from the
+//      library restricted to those models (kept out of training), scored the same way, also on
+//      the library objects' voxels alone (unseen shapes).
 // Prints a summary and writes the figures as JSON (--json). scripts/bench_semantic.sh runs it with
 // the peer and checks the targets.
 #include <algorithm>
@@ -29,8 +33,10 @@
 #include "asu_semantic/eval/bench_options.h"
 #include "asu_semantic/eval/bench_scene.h"
 #include "asu_semantic/eval/bench_windows.h"
+#include "asu_semantic/eval/bench_worlds.h"
 #include "asu_semantic/semantic_map.h"
 #include "asu_sim/ground_truth.h"
+#include "asu_sim/model_library_loader.h"
 
 namespace {
 
@@ -207,53 +213,33 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
   return Status::Ok();
 }
 
-// The bookstore, surveyed and fused like a house, then labelled once (a full recompute equals the
-// online map, semantic_map.h). A missing or unloadable world is reported, not a failure.
-void RunBookstore(const BenchOptions& opt, const std::shared_ptr<SemanticModel>& model,
-                  nlohmann::json* j) {
-  (*j)["bookstore_voxel_accuracy"] = nullptr;
-  auto skip = [&](const std::string& why) {
-    (*j)["bookstore_skipped"] = why;
-    std::printf("bookstore: skipped (%s)\n", why.c_str());
-  };
-  std::error_code ec;
-  if (opt.bookstore_path == "none") return skip("--bookstore none");
-  if (!fs::exists(opt.bookstore_path, ec)) return skip(opt.bookstore_path + ": not found");
-  Stopwatch total;
-  DatasetExportConfig dataset;
-  dataset.frames = opt.bookstore_frames;
-  BenchScene bs;
-  constexpr std::uint32_t kSurveySeed = 1;  // the survey's waypoints and the depth noise
-  if (Status s = MakeWorldBenchScene(opt.bookstore_path, dataset, kSurveySeed, &bs); !s.ok()) {
-    return skip(s.message());
+// The generator's config of the held-out-model split: the library of --model-library restricted
+// to --heldout-models (each of which must load), every piece of a class it has taken from it.
+Status MakeHeldoutSplit(const BenchOptions& opt, HeldoutSplit* out) {
+  out->library_dir = opt.model_library_dir;
+  out->models = opt.heldout_models;
+  sim::ModelLibraryOptions options;
+  options.include = opt.heldout_models;
+  auto library = std::make_shared<sim::ModelLibrary>();
+  std::vector<std::string> warnings;
+  if (Status s = sim::LoadModelLibrary(opt.model_library_dir, options, library.get(), &warnings);
+      !s.ok()) {
+    return Status::Error("--model-library: " + s.message());
   }
-  const double load_s = total.elapsedMs() / 1000.0;
-  Survey survey(bs);
-  std::vector<BlockIndex> changed;
-  for (int i = 0; i < opt.bookstore_frames; ++i) {
-    if (Status s = survey.fuse(i, &changed); !s.ok()) return skip(s.message());
+  for (const std::string& w : warnings) std::printf("model library: %s\n", w.c_str());
+  for (const std::string& name : opt.heldout_models) {
+    bool loaded = false;
+    for (const sim::LibraryModel& m : library->models) loaded = loaded || m.name == name;
+    if (!loaded) {
+      return Status::Error("--heldout-models: " + name + " is not a usable model of " +
+                           opt.model_library_dir);
+    }
   }
-  const fusion::TsdfVolume& volume = survey.volume;
-  SemanticMap map(model, SemanticMapConfig());
-  map.markAll(volume);
-  if (Status s = map.update(volume, nullptr); !s.ok()) return skip(s.message());
-  const GroundTruthLookup lookup(sim::ComputeGroundTruth(bs.scene, volume.config().voxel_size_m));
-  ConfusionMatrix cm;
-  const MapConfusionStats cs = AddMapConfusion(volume, map, lookup, &cm);
-  (*j)["bookstore_voxel_accuracy"] = cm.accuracy();
-  (*j)["bookstore_mean_iou"] = cm.meanIou();
-  (*j)["bookstore"] = {{"world", opt.bookstore_path},
-                       {"frames", opt.bookstore_frames},
-                       {"survey_seed", kSurveySeed},
-                       {"blocks", volume.numBlocks()},
-                       {"target_voxels", cs.target_voxels},
-                       {"objects", bs.scene.objects.size()},
-                       {"survey_start_moved_m", bs.start_moved_m},
-                       {"load_seconds", load_s},
-                       {"seconds", total.elapsedMs() / 1000.0}};
-  std::printf("bookstore: %d frames, %zu blocks, accuracy %.3f, mIoU %.3f, %.0f s (load %.1f)\n",
-              opt.bookstore_frames, volume.numBlocks(), cm.accuracy(), cm.meanIou(),
-              total.elapsedMs() / 1000.0, load_s);
+  std::printf("held-out models: %zu from %s\n", library->models.size(),
+              opt.model_library_dir.c_str());
+  out->house.model_library = library;
+  out->house.library_fraction = 1.0;
+  return Status::Ok();
 }
 
 void PrintSummary(const BenchOptions& opt, const BenchFigures& f, double seconds) {
@@ -308,6 +294,18 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::vector<BenchWorld> worlds;
+  if (Status s = BenchWorlds(opt, &worlds); !s.ok()) {
+    std::cerr << "asu_semantic_bench: " << s.message() << "\n";
+    return 2;
+  }
+  HeldoutSplit heldout;
+  if (!opt.model_library_dir.empty()) {
+    if (Status s = MakeHeldoutSplit(opt, &heldout); !s.ok()) {
+      std::cerr << "asu_semantic_bench: " << s.message() << "\n";
+      return 2;
+    }
+  }
   if (!opt.dump_dir.empty()) {
     std::error_code ec;
     fs::create_directories(opt.dump_dir, ec);
@@ -341,7 +339,18 @@ int main(int argc, char** argv) {
   WindowConfig window_config;
   window_config.pairs_per_volume = opt.window_pairs;
   nlohmann::json j = figures.toJson(window_config, opt.threads);
-  RunBookstore(opt, model, &j);
+  std::printf("%s",
+              ClassTable("  per class (test houses, fully scanned):", figures.final_cm).c_str());
+  if (Status s = RunBenchWorlds(worlds, opt.world_frames, model, &j); !s.ok()) {
+    std::cerr << "asu_semantic_bench: " << s.message() << "\n";
+    return 1;
+  }
+  if (opt.model_library_dir.empty()) {
+    SkipHeldoutModels("no --model-library", &j);
+  } else if (Status s = RunHeldoutModels(heldout, opt.seeds, opt.frames, model, &j); !s.ok()) {
+    std::cerr << "asu_semantic_bench: " << s.message() << "\n";
+    return 1;
+  }
   j["model_path"] = opt.model_path;
   j["seeds"] = opt.seeds;
   j["frames"] = opt.frames;

@@ -56,7 +56,9 @@ nlohmann::json OrNull(bool valid, double value) {
   return valid && std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-nlohmann::json ClassIous(const ConfusionMatrix& cm) {
+}  // namespace
+
+nlohmann::json ClassIouJson(const ConfusionMatrix& cm) {
   nlohmann::json j = nlohmann::json::object();
   for (ClassId c = 0; c < kNumClasses; ++c) {
     const double iou = cm.iou(c);
@@ -64,8 +66,6 @@ nlohmann::json ClassIous(const ConfusionMatrix& cm) {
   }
   return j;
 }
-
-}  // namespace
 
 nlohmann::json BenchFigures::toJson(const WindowConfig& window_config, int opencv_threads) const {
   nlohmann::json j;
@@ -83,7 +83,7 @@ nlohmann::json BenchFigures::toJson(const WindowConfig& window_config, int openc
   j["online_scoring_exact"] = online_scoring_exact;
   j["voxel_accuracy"] = final_cm.accuracy();
   j["mean_iou"] = final_cm.meanIou();
-  j["class_iou"] = ClassIous(final_cm);
+  j["class_iou"] = ClassIouJson(final_cm);
   j["target_voxels"] = final_cm.total();
   j["object_recall"] = ObjectRecall(objects);
   j["object_precision"] = ObjectPrecision(objects);

@@ -47,7 +47,8 @@ MapConfusionStats AddMapConfusion(const fusion::TsdfVolume& volume, const Semant
                     stats.unlabelled_targets += !labelled;
                     ++stats.target_voxels;
                     confusion->add(truth, predicted);
-                    if (targets) targets->push_back({GlobalVoxel(kv.first, i, s), truth, instance});
+                    if (targets) targets->push_back(
+                          {GlobalVoxel(kv.first, i, s), truth, instance, predicted});
                   });
   }
   return stats;

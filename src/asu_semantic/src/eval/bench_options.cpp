@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -12,7 +13,13 @@ const char kBenchUsage[] =
     "                          [--model FILE.onnx] [--threads 2] [--window-pairs 2]\n"
     "                          [--relabel-min-change 0 (the online map's change gate)]\n"
     "                          [--json FILE] [--dump-cubes DIR]\n"
-    "                          [--bookstore FILE.world|none] [--bookstore-frames 1500]\n"
+    "                          [--bookstore FILE.world|none] [--world FILE.world|FILE.yaml]...\n"
+    "                          [--world-frames 1500 (alias --bookstore-frames)]\n"
+    "                          [--model-library DIR --heldout-models NAME,NAME,...]\n"
+    "  --world may be repeated: each world is surveyed, labelled once and scored (JSON\n"
+    "  \"worlds\", keyed by the file's base name). --model-library/--heldout-models: the test\n"
+    "  houses again, furnished from the library restricted to those models (the held-out-model\n"
+    "  split).\n"
     "  Seeds default to the \"test\" split of training/splits.json. Exit 0 ok, 1 a run failed,\n"
     "  2 bad arguments.\n";
 
@@ -47,7 +54,51 @@ Status ParseFraction(const std::string& key, const std::string& value, double* o
   return Status::Ok();
 }
 
+// "a,b,c" -> {a, b, c}; empty items are an error.
+Status ParseNameList(const std::string& key, const std::string& value,
+                     std::vector<std::string>* out) {
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = value.find(',', start);
+    const std::string item = value.substr(start, comma - start);
+    if (item.empty()) return Status::Error(key + ": empty name in '" + value + "'");
+    names.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  *out = names;
+  return Status::Ok();
+}
+
 }  // namespace
+
+std::string WorldKey(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
+Status BenchWorlds(const BenchOptions& options, std::vector<BenchWorld>* worlds) {
+  namespace fs = std::filesystem;
+  std::vector<BenchWorld> out;
+  if (!options.bookstore_path.empty() && options.bookstore_path != "none") {
+    out.push_back({options.bookstore_path, WorldKey(options.bookstore_path), "bookstore"});
+  }
+  for (const BenchWorld& w : options.worlds) {
+    bool same_file = false;
+    for (const BenchWorld& o : out) {
+      if (o.key != w.key) continue;
+      std::error_code ec;
+      same_file = fs::equivalent(o.path, w.path, ec);
+      if (!same_file) {
+        return Status::Error("--world " + w.path + ": another world (" + o.path +
+                             ") has the same file name " + w.key);
+      }
+    }
+    if (!same_file) out.push_back(w);
+  }
+  *worlds = out;
+  return Status::Ok();
+}
 
 bool ParseSeedList(const std::string& text, std::vector<std::uint32_t>* seeds) {
   std::vector<std::uint32_t> out;
@@ -96,8 +147,8 @@ Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
       s = ParseFraction(key, value, &o->relabel_min_input_change);
     } else if (key == "--window-pairs") {
       s = ParseInt(key, value, 0, &o->window_pairs);
-    } else if (key == "--bookstore-frames") {
-      s = ParseInt(key, value, 1, &o->bookstore_frames);
+    } else if (key == "--world-frames" || key == "--bookstore-frames") {
+      s = ParseInt(key, value, 1, &o->world_frames);
     } else if (key == "--model") {
       o->model_path = value;
     } else if (key == "--json") {
@@ -106,10 +157,39 @@ Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
       o->dump_dir = value;
     } else if (key == "--bookstore") {
       o->bookstore_path = value;
+    } else if (key == "--world") {
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(value, ec)) {
+        s = Status::Error(key + " " + value + ": no such file");
+      } else {
+        o->worlds.push_back({value, WorldKey(value), ""});
+      }
+    } else if (key == "--model-library") {
+      std::error_code ec;
+      if (!std::filesystem::is_directory(value, ec)) {
+        s = Status::Error(key + " " + value + ": no such folder");
+      } else {
+        o->model_library_dir = value;
+      }
+    } else if (key == "--heldout-models") {
+      s = ParseNameList(key, value, &o->heldout_models);
     } else {
       s = Status::Error(key + ": unknown option");
     }
     if (!s.ok()) return s;
+  }
+  if (o->model_library_dir.empty() != o->heldout_models.empty()) {
+    return Status::Error(o->model_library_dir.empty()
+                             ? "--heldout-models: needs --model-library DIR"
+                             : "--model-library: needs --heldout-models NAME,NAME,...");
+  }
+  for (std::size_t i = 0; i < o->worlds.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (o->worlds[k].key == o->worlds[i].key) {
+        return Status::Error("--world " + o->worlds[i].path + ": given twice, or another world (" +
+                             o->worlds[k].path + ") has the same file name");
+      }
+    }
   }
   return Status::Ok();
 }

@@ -4,13 +4,20 @@
 #include <cmath>
 
 #include "asu_fusion/tsdf_integrator.h"
+#include "asu_sim/class_map.h"
 #include "asu_sim/house_generator.h"
 #include "asu_sim/navigability.h"
 #include "asu_sim/scene_source.h"
+#include "asu_sim/world_loader.h"
 
 namespace asu::semantic {
 
 namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
 
 Status SeedError(std::uint32_t seed, const std::string& what) {
   return Status::Error("seed " + std::to_string(seed) + ": " + what);
@@ -52,9 +59,14 @@ sim::SurveyConfig BenchSurveyConfig(const DatasetExportConfig& config, std::uint
 }
 
 Status MakeHouseBenchScene(const DatasetExportConfig& config, std::uint32_t seed, BenchScene* out) {
+  return MakeHouseBenchScene(config, seed, sim::HouseConfig(), out);
+}
+
+Status MakeHouseBenchScene(const DatasetExportConfig& config, std::uint32_t seed,
+                           const sim::HouseConfig& base, BenchScene* out) {
   *out = BenchScene();
   out->target_floor_area_m2 = FloorAreaForSeed(seed, config.area_min_m2, config.area_max_m2);
-  sim::HouseConfig house;
+  sim::HouseConfig house = base;
   house.min_floor_area_m2 = config.area_min_m2;
   house.max_floor_area_m2 = config.area_max_m2;
   house.target_floor_area_m2 = out->target_floor_area_m2;
@@ -71,9 +83,31 @@ Status MakeHouseBenchScene(const DatasetExportConfig& config, std::uint32_t seed
 Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& config,
                            std::uint32_t seed, BenchScene* out) {
   *out = BenchScene();
-  sim::SceneRequest request;
-  request.path = path;
-  if (Status s = sim::LoadSceneFromRequest(request, &out->scene, &out->report); !s.ok()) return s;
+  if (EndsWith(path, ".world") || EndsWith(path, ".sdf")) {
+    sim::ClassMap class_map;
+    if (Status s = sim::ClassMap::Load(sim::DefaultClassMapPath(), &class_map); !s.ok()) return s;
+    sim::WorldLoadReport report;
+    if (Status s = sim::LoadGazeboWorld(path, class_map, sim::WorldLoadOptions(), &out->scene,
+                                        &report);
+        !s.ok()) {
+      return s;
+    }
+    out->report.push_back("loaded world " + path + ": " + std::to_string(report.models_loaded) +
+                          " models, " + std::to_string(report.parts_loaded) + " parts");
+    for (const std::string& f : report.fallbacks) out->report.push_back("fallback: " + f);
+    for (const std::string& w : report.warnings) out->report.push_back("warning: " + w);
+    for (const std::string& k : report.skipped) out->report.push_back("skipped: " + k);
+    out->load_skipped = static_cast<int>(report.skipped.size());
+    out->load_warnings = static_cast<int>(report.warnings.size());
+    out->load_fallbacks = static_cast<int>(report.fallbacks.size());
+    if (out->scene.objects.empty()) return Status::Error(path + ": the scene has no objects");
+  } else {
+    sim::SceneRequest request;
+    request.path = path;
+    if (Status s = sim::LoadSceneFromRequest(request, &out->scene, &out->report); !s.ok()) {
+      return s;
+    }
+  }
   return Survey(config, seed, path, out);
 }
 

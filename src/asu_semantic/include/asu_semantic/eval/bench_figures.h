@@ -25,6 +25,9 @@ std::string WindowDefinition(const WindowConfig& config);
 double Quantile(std::vector<double> values, double q);
 double Mean(const std::vector<double>& values);
 
+// {class name: IoU} over the whole catalog; null where the class is neither true nor predicted.
+nlohmann::json ClassIouJson(const ConfusionMatrix& cm);
+
 struct BenchFigures {
   // Online: one entry per SemanticMap::update.
   std::vector<double> update_ms, update_ms_per_frame, update_blocks;

@@ -25,6 +25,7 @@ struct ObservedTarget {
   VoxelIndex index;
   ClassId class_id = 0;
   InstanceId instance_id = 0;
+  ClassId predicted = 0;  // the map's label (0 where it has none)
 };
 
 struct MapConfusionStats {

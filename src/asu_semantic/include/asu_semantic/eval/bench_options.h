@@ -9,6 +9,13 @@
 
 namespace asu::semantic {
 
+// A foreign world of the benchmark: a Gazebo world or scene file, surveyed and scored.
+struct BenchWorld {
+  std::string path;
+  std::string key;    // its entry in the JSON "worlds" object: the file's base name
+  std::string alias;  // "bookstore" for --bookstore (also gives the bookstore_* keys), else empty
+};
+
 struct BenchOptions {
   std::vector<std::uint32_t> seeds;  // empty = the "test" seeds of training/splits.json
   int frames = 1500;                 // survey length per house (as in training)
@@ -19,17 +26,31 @@ struct BenchOptions {
   std::string model_path;            // the .onnx
   std::string json_path;             // empty = no JSON
   std::string dump_dir;              // empty = no cubes for the peer
-  std::string bookstore_path;        // "none" = skip
-  int bookstore_frames = 1500;       // survey length in the bookstore (as the houses)
+  std::string bookstore_path;        // "none" = skip; a missing file is reported, not an error
+  int world_frames = 1500;           // survey length in each world (as the houses)
+  std::vector<BenchWorld> worlds;    // --world FILE, in order (each file must exist)
+  // Held-out-model split: the test houses furnished with these models of the library only.
+  std::string model_library_dir;            // empty = no held-out-model split
+  std::vector<std::string> heldout_models;  // model folder names (--heldout-models a,b,c)
   bool help = false;
 };
 
 extern const char kBenchUsage[];
 
+// The JSON key of a world file: its base name ("bookstore.world").
+std::string WorldKey(const std::string& path);
+
+// The worlds to run: the bookstore (unless "none"; kept even when its file is missing, so that the
+// run reports it skipped) followed by options.worlds; a --world naming the bookstore's file again
+// is dropped. Error when two different files share a base name (they would share a JSON key).
+Status BenchWorlds(const BenchOptions& options, std::vector<BenchWorld>* worlds);
+
 // "A-B[,C-D,E,...]" (inclusive ranges) -> the seeds in order; false when malformed.
 bool ParseSeedList(const std::string& text, std::vector<std::uint32_t>* seeds);
 
-// Parses argv over the defaults already in *options. Errors name the option.
+// Parses argv over the defaults already in *options. Errors name the option (and, for --world and
+// --model-library, the missing file); --world may be given any number of times, two worlds with
+// the same base name are an error; --model-library and --heldout-models go together.
 Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* options);
 
 // The "test" seeds of a splits.json file ({"test": {"seeds": "3000-3009"}, ...}).

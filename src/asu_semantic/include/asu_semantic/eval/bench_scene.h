@@ -13,6 +13,7 @@
 #include "asu_core/status.h"
 #include "asu_fusion/tsdf_volume.h"
 #include "asu_semantic/eval/dataset_export.h"
+#include "asu_sim/house_generator.h"
 #include "asu_sim/renderer.h"
 #include "asu_sim/robot_physics.h"
 #include "asu_sim/scene.h"
@@ -26,6 +27,10 @@ struct BenchScene {
   double target_floor_area_m2 = 0.0;     // 0 for worlds
   double start_moved_m = 0.0;            // how far the survey start was moved into free space
   std::vector<std::string> report;       // what the scene loader said
+  // Of a Gazebo world's load report (world_loader.h); 0 for houses and scene files.
+  int load_skipped = 0;    // models, links or visuals left out
+  int load_warnings = 0;   // loaded, but worth a look
+  int load_fallbacks = 0;  // visual meshes replaced by collision geometry
 };
 
 // The survey of the dataset tool for `config` (frames, step_m, survey_clearance_m) and seed.
@@ -35,8 +40,15 @@ sim::SurveyConfig BenchSurveyConfig(const DatasetExportConfig& config, std::uint
 // step and clearance). Errors name the seed.
 Status MakeHouseBenchScene(const DatasetExportConfig& config, std::uint32_t seed, BenchScene* out);
 
-// A scene file or Gazebo world (sim::LoadSceneFromRequest: the class map of model names),
-// surveyed as a house is, with `seed` for the survey and the depth noise. Errors name the path.
+// The same with `house` for everything but the floor area fields, which are set as above (the
+// held-out-model split passes its model library here).
+Status MakeHouseBenchScene(const DatasetExportConfig& config, std::uint32_t seed,
+                           const sim::HouseConfig& house, BenchScene* out);
+
+// A scene file (.yaml/.yml, sim::LoadSceneFromRequest) or Gazebo world (.world/.sdf,
+// sim::LoadGazeboWorld with the default class map and load options, its report counted into
+// load_*), surveyed as a house is, with `seed` for the survey and the depth noise. Errors name
+// the path.
 Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& config,
                            std::uint32_t seed, BenchScene* out);
 
