@@ -1,6 +1,7 @@
 // asu_scene_tool: generate, inspect, render and take ground truth from scenes without ROS.
 //   generate --seed N --out FILE [--area M2] [--rooms N] [--min-area M2] [--max-area M2]
 //            [--model-library DIR (Gazebo model folders)] [--library-fraction F (0.5)]
+//            [--house-style classic|varied (classic)]
 //   info SCENE_OR_WORLD [--json OUT] [--class-map FILE]
 //   render SCENE --pose x,y,yaw,pan --out DIR [--noise none|gaussian|kinect] [--noise-seed N]
 //   ground-truth SCENE --out FILE.ply [--voxel-size M]
@@ -32,6 +33,7 @@ using namespace asu::sim;
 constexpr const char* kUsage =
     "usage: asu_scene_tool generate --seed N --out FILE.yaml [--area M2] [--rooms N] [--min-area M2] [--max-area M2]\n"
     "                                [--model-library DIR] [--library-fraction F]\n"
+    "                                [--house-style classic|varied]\n"
     "       asu_scene_tool info SCENE [--json OUT] [--class-map FILE]\n"
     "       asu_scene_tool render SCENE --pose x,y,yaw,pan --out DIR [--noise MODEL] [--noise-seed N]\n"
     "       asu_scene_tool ground-truth SCENE --out FILE.ply [--voxel-size M]\n"
@@ -115,6 +117,9 @@ int Generate(const Args& args) {
   }
   if (args.has("max-area") && !ParseNumber(args.get("max-area"), &config.max_floor_area_m2)) {
     return Fail("generate: --max-area must be a number");
+  }
+  if (args.has("house-style") && !HouseStyleFromName(args.get("house-style"), &config.style)) {
+    return Fail("generate: --house-style must be classic or varied");
   }
   if (args.has("library-fraction") &&
       !ParseNumber(args.get("library-fraction"), &config.library_fraction)) {

@@ -6,12 +6,24 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "asu_core/status.h"
 #include "asu_sim/model_library.h"
 #include "asu_sim/scene.h"
 
 namespace asu::sim {
+
+// Which distributions a house is drawn from. kClassic: the houses of every seed exactly as they
+// have always been (benchmarks, the demo and tests depend on them). kVaried: widened for training
+// data that transfers to other people's worlds: colours from one wide distribution shared by all
+// classes, procedural textures, ceiling height 2.3-3.2 m and wall thickness 0.08-0.25 m drawn per
+// house (wall_height_m, wall_thickness_m and door_height_m are then ignored), doorways without
+// doors, wide open-plan openings, windows, columns, furniture built from ranges of proportions and
+// part structures, and small clutter on tables, desks and shelves.
+enum class HouseStyle { kClassic, kVaried };
+const char* HouseStyleName(HouseStyle style);  // "classic", "varied"
+bool HouseStyleFromName(const std::string& name, HouseStyle* style);
 
 struct HouseConfig {
   int min_rooms = 3;
@@ -26,6 +38,7 @@ struct HouseConfig {
   double robot_radius_m = 0.2;  // reachability is checked with this radius
   double clearance_m = 0.15;    // extra free margin kept around furniture on paths
   bool with_ceiling = true;
+  HouseStyle style = HouseStyle::kClassic;
   // --- Furniture that other people made (issue #19; see asu_sim/model_library.h). With a
   // library, each piece of a class the library has is, with probability library_fraction, made
   // from a random library model of that class instead (random scale within the model's range,

@@ -30,6 +30,19 @@ enum class ShapeType { kBox, kCylinder, kSphere, kMesh };
 const char* ShapeName(ShapeType shape);
 bool ShapeFromName(const std::string& name, ShapeType* shape);
 
+// A procedural surface pattern, evaluated by the renderer per pixel at the seen surface point in
+// the part frame (so it moves with the part), mixing the part's rgb with rgb2. kNone (the
+// default) leaves the part its flat colour. Stripes alternate across the part axis `axis`;
+// checker and noise (a random mix per cubic cell) use the two part axes that span the face seen.
+enum class TexturePattern { kNone, kStripes, kChecker, kNoise };
+
+struct Texture {
+  TexturePattern pattern = TexturePattern::kNone;
+  double scale_m = 0.1;  // stripe width, checker square side, noise cell side; > 0
+  int axis = 0;          // kStripes: 0, 1 or 2
+  Rgb rgb2 = {{0, 0, 0}};
+};
+
 struct Part {
   ShapeType shape = ShapeType::kBox;
   // Pose of the part's centre in the map frame. Cylinders have their axis along the part's z.
@@ -39,6 +52,7 @@ struct Part {
   Vector3d size_m = Vector3d::Constant(1.0);
   std::shared_ptr<const TriangleMesh> mesh;  // kMesh only
   Rgb rgb = {{128, 128, 128}};
+  Texture texture;
 };
 
 struct SceneObject {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "span_rasterizer.h"
+#include "surface_texture.h"
 
 namespace asu::sim {
 
@@ -127,7 +128,7 @@ struct Renderer::Impl {
   void drawTriangle(std::uint32_t t, const Eigen::Matrix3d& R_optical_map,
                     const Eigen::Vector3d& t_optical_map, int back_face_sign,
                     const ri::RasterTarget& target);
-  void resolve(RenderedFrame* frame) const;
+  void resolve(const Isometry3d& T_map_optical, RenderedFrame* frame);
 
   RenderConfig config;
   bool valid;
@@ -138,6 +139,8 @@ struct Renderer::Impl {
   std::vector<Eigen::Vector3f> vertices_map;
   std::vector<std::uint32_t> labels;
   std::vector<Rgb> base_rgb;
+  std::vector<std::uint32_t> texture_ref;  // per triangle + sentinel, see TextureRef()
+  std::vector<ri::TextureRecord> textures;
   std::vector<Cluster> clusters;
   std::vector<ConvexSolid> solids;
   std::uint32_t num_triangles = 0;
@@ -147,6 +150,10 @@ struct Renderer::Impl {
 
   // Per frame, kept to avoid allocations.
   std::vector<std::uint32_t> shaded_rgb;  // R | G << 8 | B << 16, per triangle + sentinel
+  std::vector<float> intensity;           // the shading factor of each drawn triangle
+  // Per textured part, this frame: the part frame from the optical frame.
+  std::vector<Eigen::Matrix3f> R_part_optical;
+  std::vector<Eigen::Vector3f> t_part_optical;
   std::vector<float> inv_depth;
   std::vector<std::uint32_t> tri_index;
   HalfSpace frustum_optical[5];
@@ -168,6 +175,14 @@ void Renderer::Impl::build(const Scene& scene) {
             ConvexSolid{part.T_map_part.inverse(Eigen::Isometry), HalfExtent(part), winding});
         solid = static_cast<int>(solids.size()) - 1;
       }
+      const bool textured =
+          part.texture.pattern != TexturePattern::kNone && part.texture.scale_m > 0.0;
+      if (textured) {
+        const Isometry3d T_part_map = part.T_map_part.inverse(Eigen::Isometry);
+        textures.push_back(ri::TextureRecord{
+            part.texture, static_cast<float>(1.0 / part.texture.scale_m),
+            T_part_map.linear().cast<float>(), T_part_map.translation().cast<float>()});
+      }
       bool start_cluster = true;  // clusters never span two parts
       for (const WorldTriangle& w : part_triangles) {
         if (!IsFinite(w.v[0]) || !IsFinite(w.v[1]) || !IsFinite(w.v[2])) continue;
@@ -185,13 +200,24 @@ void Renderer::Impl::build(const Scene& scene) {
         }
         labels.push_back(PackLabel(w.class_id, w.instance_id));
         base_rgb.push_back(w.rgb);
+        int face_axis = 0;
+        if (textured) {
+          const Eigen::Vector3f n =
+              textures.back().R_part_map * (w.v[1] - w.v[0]).cross(w.v[2] - w.v[0]);
+          n.cwiseAbs().maxCoeff(&face_axis);
+        }
+        texture_ref.push_back(textured ? ri::TextureRef(textures.size() - 1, face_axis) : 0u);
         ++num_triangles;
         if (++cluster.count == kMaxClusterTriangles) start_cluster = true;
       }
     }
   }
   labels.push_back(0);
+  texture_ref.push_back(0);
   shaded_rgb.assign(num_triangles + 1, 0);
+  intensity.assign(num_triangles + 1, 0.0f);
+  R_part_optical.resize(textures.size());
+  t_part_optical.resize(textures.size());
 
   // The image borders (pixel centres from -0.5 to size - 0.5) and the near plane, in the optical
   // frame, as half-spaces through the camera centre.
@@ -259,7 +285,7 @@ void Renderer::Impl::render(const Isometry3d& T_map_optical, RenderedFrame* fram
       drawTriangle(t, R_optical_map, t_optical_map, back_face_sign, target);
     }
   }
-  resolve(frame);
+  resolve(T_map_optical, frame);
   noise.apply(&frame->depth_m);
 }
 
@@ -329,7 +355,9 @@ void Renderer::Impl::drawTriangle(std::uint32_t t, const Eigen::Matrix3d& R_opti
 
   // A headlight along the optical axis: the same for every triangle of a plane, so tessellated
   // flat surfaces shade evenly.
-  shaded_rgb[t] = PackRgb(base_rgb[t], kAmbient + kHeadlight * std::abs(normal.z()));
+  const double shade = kAmbient + kHeadlight * std::abs(normal.z());
+  shaded_rgb[t] = PackRgb(base_rgb[t], shade);
+  intensity[t] = static_cast<float>(shade);
 
   ri::RasterizeTriangle(screen, plane, t, target);
   if (poly_size == 4) {
@@ -338,7 +366,13 @@ void Renderer::Impl::drawTriangle(std::uint32_t t, const Eigen::Matrix3d& R_opti
   }
 }
 
-void Renderer::Impl::resolve(RenderedFrame* frame) const {
+void Renderer::Impl::resolve(const Isometry3d& T_map_optical, RenderedFrame* frame) {
+  const Eigen::Matrix3f R_map_optical = T_map_optical.linear().cast<float>();
+  for (std::size_t k = 0; k < textures.size(); ++k) {
+    R_part_optical[k] = textures[k].R_part_map * R_map_optical;
+    t_part_optical[k] = textures[k].R_part_map * T_map_optical.translation().cast<float>() +
+                        textures[k].t_part_map;
+  }
   const std::size_t num_pixels = inv_depth.size();
   const float min_depth_m = static_cast<float>(config.min_depth_m);
   const float max_depth_m = static_cast<float>(config.max_depth_m);
@@ -358,10 +392,18 @@ void Renderer::Impl::resolve(RenderedFrame* frame) const {
   std::uint16_t* __restrict class_id = frame->class_id.data();
   std::uint16_t* __restrict instance_id = frame->instance_id.data();
   std::uint8_t* __restrict rgb = frame->rgb.data();
+  const std::uint32_t* __restrict tex = texture_ref.data();
+  const int width = frame->width_px;
   for (std::size_t i = 0; i < num_pixels; ++i) {
     const std::uint32_t t = tri[i];
     const std::uint32_t l = label[t];
-    const std::uint32_t c = color[t];
+    const std::uint32_t ref = tex[t];
+    const std::uint32_t c =
+        ref == 0 ? color[t]
+                 : ri::TexturedRgb(textures[(ref >> 2) - 1], R_part_optical[(ref >> 2) - 1],
+                                   t_part_optical[(ref >> 2) - 1], static_cast<int>(ref & 3u),
+                                   base_rgb[t], intensity[t], config.camera, 1.0f / w[i],
+                                   static_cast<int>(i % width), static_cast<int>(i / width));
     class_id[i] = static_cast<std::uint16_t>(l);
     instance_id[i] = static_cast<std::uint16_t>(l >> 16);
     rgb[3 * i] = static_cast<std::uint8_t>(c);

@@ -15,6 +15,7 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   RenderConfig& render = p->sim.render;
   OdometryNoiseConfig& odom = p->sim.odometry;
   std::string noise_model = DepthNoiseModelName(render.noise.model);
+  std::string house_style = HouseStyleName(p->house.style);
   const bool ok =
       ReadParam(nh, "scene_file", &p->scene_file, &e) && ReadParam(nh, "seed", &p->seed, &e) &&
       ReadParam(nh, "target_floor_area_m2", &p->house.target_floor_area_m2, &e) &&
@@ -23,6 +24,7 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
       ReadParam(nh, "max_rooms", &p->house.max_rooms, &e) &&
       ReadParam(nh, "min_floor_area_m2", &p->house.min_floor_area_m2, &e) &&
       ReadParam(nh, "max_floor_area_m2", &p->house.max_floor_area_m2, &e) &&
+      ReadParam(nh, "house_style", &house_style, &e) &&
       ReadParam(nh, "class_map", &p->class_map, &e) &&
       ReadParam(nh, "real_time_factor", &p->real_time_factor, &e) &&
       ReadParam(nh, "odom_rate_hz", &p->odom_rate_hz, &e) &&
@@ -56,6 +58,10 @@ Status LoadSimNodeParams(const ros::NodeHandle& nh, SimNodeParams* p) {
   if (!DepthNoiseModelFromName(noise_model, &render.noise.model)) {
     return Status::Error("parameter ~depth_noise_model: unknown model '" + noise_model +
                          "' (none, gaussian, kinect, kinect_v1)");
+  }
+  if (!HouseStyleFromName(house_style, &p->house.style)) {
+    return Status::Error("parameter ~house_style: unknown style '" + house_style +
+                         "' (classic, varied)");
   }
   if (p->seed < 0) return Status::Error("parameter ~seed must be >= 0");
   if (!(p->real_time_factor >= 0.0) || !std::isfinite(p->real_time_factor)) {

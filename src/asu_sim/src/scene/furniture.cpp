@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "furniture_varied.h"
+
 namespace asu::sim::house {
 
 double Uniform(Rng* rng, double lo, double hi) {
@@ -18,11 +20,59 @@ int UniformInt(Rng* rng, int lo, int hi) {
 bool Chance(Rng* rng, double p) { return Uniform(rng, 0.0, 1.0) < p; }
 
 Rgb PickColour(Rng* rng, const std::vector<Rgb>& palette, int jitter) {
+  if (rng->varied() && palette.size() > 1) return WideColour(rng);
   const Rgb& base = palette[UniformInt(rng, 0, static_cast<int>(palette.size()) - 1)];
   Rgb out;
   for (int c = 0; c < 3; ++c) {
     out[c] =
         static_cast<std::uint8_t>(std::clamp(base[c] + UniformInt(rng, -jitter, jitter), 0, 255));
+  }
+  return out;
+}
+
+namespace {
+
+Rgb FromHsv(double hue_deg, double sat, double val) {
+  const double c = val * sat, h = std::fmod(hue_deg, 360.0) / 60.0;
+  const double x = c * (1.0 - std::abs(std::fmod(h, 2.0) - 1.0)), m = val - c;
+  double r = 0, g = 0, b = 0;
+  if (h < 1) {
+    r = c, g = x;
+  } else if (h < 2) {
+    r = x, g = c;
+  } else if (h < 3) {
+    g = c, b = x;
+  } else if (h < 4) {
+    g = x, b = c;
+  } else if (h < 5) {
+    r = x, b = c;
+  } else {
+    r = c, b = x;
+  }
+  auto byte = [m](double v) {
+    return static_cast<std::uint8_t>(std::clamp(std::lround(255.0 * (v + m)), 0L, 255L));
+  };
+  return {{byte(r), byte(g), byte(b)}};
+}
+
+}  // namespace
+
+Rgb WideColour(Rng* rng) {
+  const double kind = Uniform(rng, 0.0, 1.0);
+  if (kind < 0.35) {  // near-neutral: black, greys, whites, slightly tinted
+    return FromHsv(Uniform(rng, 0.0, 360.0), Uniform(rng, 0.0, 0.08), Uniform(rng, 0.08, 0.97));
+  }
+  if (kind < 0.6) {  // wood, leather, terracotta and sand tones
+    return FromHsv(Uniform(rng, 15.0, 45.0), Uniform(rng, 0.25, 0.75), Uniform(rng, 0.2, 0.9));
+  }
+  return FromHsv(Uniform(rng, 0.0, 360.0), Uniform(rng, 0.1, 0.9), Uniform(rng, 0.15, 0.95));
+}
+
+Rgb Shade(const Rgb& rgb, double factor) {
+  Rgb out;
+  for (int c = 0; c < 3; ++c) {
+    const long v = std::lround(factor * rgb[c] + (factor > 1.0 ? 10.0 : 0.0));
+    out[c] = static_cast<std::uint8_t>(std::clamp(v, 0L, 255L));
   }
   return out;
 }
@@ -138,6 +188,7 @@ void AddLegs(double w, double d, double leg_top_m, double leg_m, double inset_m,
 }  // namespace
 
 FurnitureModel MakeDiningChair(Rng* rng) {
+  if (rng->varied()) return VariedDiningChair(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kChair;
   m.kind = "dining_chair";
@@ -154,6 +205,7 @@ FurnitureModel MakeDiningChair(Rng* rng) {
 }
 
 FurnitureModel MakeOfficeChair(Rng* rng) {
+  if (rng->varied()) return VariedOfficeChair(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kChair;
   m.kind = "office_chair";
@@ -174,6 +226,7 @@ FurnitureModel MakeOfficeChair(Rng* rng) {
 }
 
 FurnitureModel MakeArmchair(Rng* rng) {
+  if (rng->varied()) return VariedArmchair(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kChair;
   m.kind = "armchair";
@@ -197,6 +250,7 @@ FurnitureModel MakeArmchair(Rng* rng) {
 }
 
 FurnitureModel MakeDiningTable(Rng* rng, double max_length_m) {
+  if (rng->varied()) return VariedDiningTable(rng, max_length_m);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kTable;
   m.kind = "dining_table";
@@ -211,6 +265,7 @@ FurnitureModel MakeDiningTable(Rng* rng, double max_length_m) {
 }
 
 FurnitureModel MakeCoffeeTable(Rng* rng) {
+  if (rng->varied()) return VariedCoffeeTable(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kTable;
   m.kind = "coffee_table";
@@ -226,6 +281,7 @@ FurnitureModel MakeCoffeeTable(Rng* rng) {
 }
 
 FurnitureModel MakeDesk(Rng* rng) {
+  if (rng->varied()) return VariedDesk(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kDesk;
   m.kind = "desk";
@@ -254,6 +310,7 @@ FurnitureModel MakeDesk(Rng* rng) {
 }
 
 FurnitureModel MakeBed(Rng* rng, double max_width_m) {
+  if (rng->varied()) return VariedBed(rng, max_width_m);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kBed;
   m.kind = "bed";
@@ -289,6 +346,7 @@ FurnitureModel MakeBed(Rng* rng, double max_width_m) {
 }
 
 FurnitureModel MakeSofa(Rng* rng, double max_width_m) {
+  if (rng->varied()) return VariedSofa(rng, max_width_m);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kSofa;
   m.kind = "sofa";

@@ -12,17 +12,37 @@
 
 #include "asu_core/class_catalog.h"
 #include "asu_core/transform.h"
+#include "asu_sim/house_generator.h"
 #include "asu_sim/scene.h"
 
 namespace asu::sim::house {
 
-using Rng = std::mt19937;
+// The house's one random stream, which also tells every builder the style it draws for: a style
+// is a choice of distributions, so it travels with the generator of the draws. Classic draws are
+// exactly those of a plain std::mt19937.
+class Rng : public std::mt19937 {
+ public:
+  explicit Rng(std::uint32_t seed, HouseStyle style = HouseStyle::kClassic)
+      : std::mt19937(seed), style_(style) {}
+  HouseStyle style() const { return style_; }
+  bool varied() const { return style_ == HouseStyle::kVaried; }
+
+ private:
+  HouseStyle style_;
+};
 
 double Uniform(Rng* rng, double lo, double hi);
 int UniformInt(Rng* rng, int lo, int hi);  // inclusive bounds
 bool Chance(Rng* rng, double p);
-// A colour from the palette, each channel moved by up to +-jitter.
+// A colour from the palette, each channel moved by up to +-jitter. In the varied style a palette
+// of several colours is ignored and the colour is drawn from WideColour() instead, so that no
+// class is told by its colour; a one-colour palette (a shade of a colour already drawn) is kept.
 Rgb PickColour(Rng* rng, const std::vector<Rgb>& palette, int jitter = 12);
+// The one distribution of the varied style for every surface of every class: greys from black to
+// white, wood browns, and any hue at any saturation and lightness.
+Rgb WideColour(Rng* rng);
+// rgb scaled by factor (< 1 darker, > 1 lighter), clamped.
+Rgb Shade(const Rgb& rgb, double factor);
 
 // An oriented rectangle on the floor (map frame).
 struct Footprint {

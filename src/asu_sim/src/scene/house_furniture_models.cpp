@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "furniture.h"
+#include "furniture_varied.h"
 
 namespace asu::sim::house {
 
@@ -27,6 +28,7 @@ void AddHandles(int n, double w, double d, double z, bool vertical, const Rgb& r
 }  // namespace
 
 FurnitureModel MakeKitchenCounter(Rng* rng, double max_width_m) {
+  if (rng->varied()) return VariedKitchenCounter(rng, max_width_m);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kCabinet;
   m.kind = "kitchen_counter";
@@ -48,6 +50,7 @@ FurnitureModel MakeKitchenCounter(Rng* rng, double max_width_m) {
 }
 
 FurnitureModel MakeSideboard(Rng* rng) {
+  if (rng->varied()) return VariedSideboard(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kCabinet;
   m.kind = "sideboard";
@@ -73,6 +76,7 @@ FurnitureModel MakeSideboard(Rng* rng) {
 }
 
 FurnitureModel MakeFilingCabinet(Rng* rng) {
+  if (rng->varied()) return VariedFilingCabinet(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kCabinet;
   m.kind = "filing_cabinet";
@@ -90,6 +94,7 @@ FurnitureModel MakeFilingCabinet(Rng* rng) {
 }
 
 FurnitureModel MakeBookshelf(Rng* rng) {
+  if (rng->varied()) return VariedBookshelf(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kBookshelf;
   m.kind = "bookshelf";
@@ -127,6 +132,7 @@ FurnitureModel MakeBookshelf(Rng* rng) {
 }
 
 FurnitureModel MakeTelevision(Rng* rng) {
+  if (rng->varied()) return VariedTelevision(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kTelevision;
   m.kind = "television";
@@ -148,6 +154,7 @@ FurnitureModel MakeTelevision(Rng* rng) {
 }
 
 FurnitureModel MakeFloorLamp(Rng* rng) {
+  if (rng->varied()) return VariedFloorLamp(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kLamp;
   m.kind = "floor_lamp";
@@ -164,6 +171,7 @@ FurnitureModel MakeFloorLamp(Rng* rng) {
 }
 
 FurnitureModel MakePlant(Rng* rng) {
+  if (rng->varied()) return VariedPlant(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kPlant;
   const double pot_r = Uniform(rng, 0.12, 0.2), pot_h = Uniform(rng, 0.25, 0.42);
@@ -195,6 +203,7 @@ FurnitureModel MakePlant(Rng* rng) {
 }
 
 FurnitureModel MakeNightStand(Rng* rng) {
+  if (rng->varied()) return VariedNightStand(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kNightStand;
   m.kind = "night_stand";
@@ -212,6 +221,7 @@ FurnitureModel MakeNightStand(Rng* rng) {
 }
 
 FurnitureModel MakeWardrobe(Rng* rng) {
+  if (rng->varied()) return VariedWardrobe(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kOtherFurniture;
   m.kind = "wardrobe";
@@ -233,6 +243,7 @@ FurnitureModel MakeWardrobe(Rng* rng) {
 }
 
 FurnitureModel MakeDresser(Rng* rng) {
+  if (rng->varied()) return VariedDresser(rng);
   FurnitureModel m;
   m.semantic_class = SemanticClass::kOtherFurniture;
   m.kind = "dresser";

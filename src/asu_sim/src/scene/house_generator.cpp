@@ -1,5 +1,7 @@
 // GenerateHouse: layout -> structure -> furniture -> reachability repair -> start pose, all
-// drawn from one std::mt19937 seeded with the house seed, in a fixed order.
+// drawn from one std::mt19937 seeded with the house seed, in a fixed order. The varied style
+// draws the house's dimensions first, adds screens to desks after the furniture and textures at
+// the end; the classic style draws exactly what it always drew.
 #include "asu_sim/house_generator.h"
 
 #include <cmath>
@@ -7,6 +9,7 @@
 
 #include "asu_sim/navigability.h"
 #include "house_layout.h"
+#include "house_varied.h"
 
 namespace asu::sim {
 
@@ -60,6 +63,20 @@ std::vector<Eigen::Vector2d> StartCandidates(const house::HouseLayout& layout,
 }
 
 }  // namespace
+
+const char* HouseStyleName(HouseStyle style) {
+  return style == HouseStyle::kVaried ? "varied" : "classic";
+}
+
+bool HouseStyleFromName(const std::string& name, HouseStyle* style) {
+  for (HouseStyle s : {HouseStyle::kClassic, HouseStyle::kVaried}) {
+    if (name == HouseStyleName(s)) {
+      *style = s;
+      return true;
+    }
+  }
+  return false;
+}
 
 Status HouseConfig::validate() const {
   if (min_rooms < 1 || min_rooms > kMaxRooms) {
@@ -128,18 +145,25 @@ Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene
   if (scene == nullptr) return Status::Error("GenerateHouse: no output scene");
   const Status valid = config.validate();
   if (!valid) return valid;
-  house::Rng rng(seed);
+  house::Rng rng(seed, config.style);
+  const HouseConfig house_config =
+      rng.varied() ? house::VariedDimensions(config, &rng) : config;
   house::HouseLayout layout;
-  const Status laid = house::MakeLayout(config, &rng, &layout);
+  const Status laid = house::MakeLayout(house_config, &rng, &layout);
   if (!laid) return laid;
-  const house::Structure structure = house::BuildStructure(config, layout, &rng);
-  const house::Furnishing furnishing = house::FurnishHouse(config, layout, structure, &rng);
+  const house::Structure structure = house::BuildStructure(house_config, layout, &rng);
+  house::Furnishing furnishing = house::FurnishHouse(house_config, layout, structure, &rng);
+  if (rng.varied()) {
+    house::AddDeskScreens(structure.objects, &furnishing, &rng);
+    house::AddSurfaceClutter(structure.objects, &furnishing, &rng);
+  }
+  furnishing.support_of.resize(furnishing.objects.size(), -1);
 
   Scene out;
   out.name = "house_" + std::to_string(seed);
   out.source = "generated";
   out.seed = seed;
-  out.wall_height_m = config.wall_height_m;
+  out.wall_height_m = house_config.wall_height_m;
   for (const house::LayoutRoom& r : layout.rooms) {
     Room room;
     room.name = r.name;
@@ -151,7 +175,7 @@ Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene
 
   // Rooms the local checks kept open should all be reachable; if one is not, drop the most
   // recently placed piece in it or next to it and check again.
-  const double nav_radius = config.robot_radius_m + config.clearance_m;
+  const double nav_radius = house_config.robot_radius_m + house_config.clearance_m;
   std::vector<bool> keep(furnishing.objects.size(), true);
   bool start_chosen = false;
   for (;;) {
@@ -163,7 +187,7 @@ Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene
     std::vector<int> blocked;
     if (!start_chosen) {
       const std::vector<Eigen::Vector2d> cells =
-          StartCandidates(layout, config.wall_thickness_m, grid, 0);
+          StartCandidates(layout, house_config.wall_thickness_m, grid, 0);
       if (!cells.empty()) {
         const Eigen::Vector2d p =
             cells[house::UniformInt(&rng, 0, static_cast<int>(cells.size()) - 1)];
@@ -183,9 +207,10 @@ Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene
         suspect[d.room_a] = suspect[d.room_b] = true;
       }
     }
+    // Pieces standing on others (screens on desks) never block; they go with their support.
     int victim = -1;
     for (int i = static_cast<int>(keep.size()) - 1; i >= 0 && victim < 0; --i) {
-      if (keep[i] && suspect[furnishing.room_of[i]]) victim = i;
+      if (keep[i] && furnishing.support_of[i] < 0 && suspect[furnishing.room_of[i]]) victim = i;
     }
     if (victim < 0) {
       return Status::Error("house generator: room " + out.rooms[blocked.front()].name +
@@ -193,7 +218,11 @@ Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene
                            " is unreachable even without furniture");
     }
     keep[victim] = false;
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      if (furnishing.support_of[i] == victim) keep[i] = false;
+    }
   }
+  if (rng.varied()) house::AddTextures(&out.objects, &rng);
 
   for (std::size_t i = 0; i < out.objects.size(); ++i) {
     SceneObject& o = out.objects[i];

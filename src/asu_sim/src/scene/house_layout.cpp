@@ -101,6 +101,19 @@ std::vector<SharedWall> SharedWalls(const std::vector<LayoutRoom>& rooms, double
   return walls;
 }
 
+// Varied style: the opening in a shared wall with span_m of usable length is a doorway a little
+// wider than the config's door, often without a leaf, or, where the wall is long enough, a wide
+// open-plan opening (2 to 4 m) that may reach the ceiling. Returns the width.
+double VariedOpening(const HouseConfig& config, double span_m, Rng* rng, Doorway* d) {
+  if (span_m >= 2.2 && Chance(rng, 0.3)) {
+    d->has_leaf = false;
+    d->top_m = Chance(rng, 0.5) ? config.wall_height_m : config.door_height_m;
+    return Uniform(rng, 2.0, std::min(4.0, span_m));
+  }
+  d->has_leaf = !Chance(rng, 0.3);
+  return std::min(span_m, Uniform(rng, config.door_width_m, config.door_width_m + 0.25));
+}
+
 int FindRoot(std::vector<int>* parent, int i) {
   while ((*parent)[i] != i) i = (*parent)[i] = (*parent)[(*parent)[i]];
   return i;
@@ -185,7 +198,9 @@ bool TryLayout(const HouseConfig& config, int n, double area_m2, double jitter, 
     d.room_b = w->b;
     d.axis = w->axis;
     d.line_m = w->line_m;
-    const double half = 0.5 * config.door_width_m;
+    const double width =
+        rng->varied() ? VariedOpening(config, w->hi_m - w->lo_m, rng, &d) : config.door_width_m;
+    const double half = 0.5 * width;
     const double mid = Uniform(rng, w->lo_m + half, w->hi_m - half);
     d.lo_m = mid - half;
     d.hi_m = mid + half;

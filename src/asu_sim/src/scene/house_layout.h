@@ -35,6 +35,10 @@ struct Doorway {
   int room_a = 0, room_b = 0;
   int axis = 0;
   double line_m = 0.0, lo_m = 0.0, hi_m = 0.0;
+  // Varied style only (classic doorways keep these defaults): an opening without a door leaf,
+  // and the top of the opening (< 0: the config's door height; >= the wall height: no lintel).
+  bool has_leaf = true;
+  double top_m = -1.0;
 
   Eigen::Vector2d centre() const;
   // +1 when the room lies on the side of larger coordinates across the wall, else -1.
@@ -62,6 +66,9 @@ Structure BuildStructure(const HouseConfig& config, const HouseLayout& layout, R
 struct Furnishing {
   std::vector<SceneObject> objects;
   std::vector<int> room_of;
+  // Per object, the index of the piece it stands on (clutter objects such as desk screens), or
+  // -1 (may be shorter than objects: the rest are -1).
+  std::vector<int> support_of;
 };
 Furnishing FurnishHouse(const HouseConfig& config, const HouseLayout& layout,
                         const Structure& structure, Rng* rng);

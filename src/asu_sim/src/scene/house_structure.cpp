@@ -8,6 +8,7 @@
 #include <map>
 
 #include "house_layout.h"
+#include "house_openings.h"
 
 namespace asu::sim::house {
 
@@ -23,27 +24,6 @@ constexpr double kApproachSideM = 0.1;   // and beyond its jambs
 
 using Interval = std::pair<double, double>;
 using LineMap = std::map<std::pair<int, double>, std::vector<Interval>>;
-
-// A 2-D rectangle given along and across a wall of the given axis.
-Eigen::AlignedBox2d SpanRect(int axis, double along0, double along1, double across0,
-                             double across1) {
-  const Eigen::Vector2d a(std::min(along0, along1), std::min(across0, across1));
-  const Eigen::Vector2d b(std::max(along0, along1), std::max(across0, across1));
-  if (axis == 0) return Eigen::AlignedBox2d(a, b);
-  return Eigen::AlignedBox2d(Eigen::Vector2d(a.y(), a.x()), Eigen::Vector2d(b.y(), b.x()));
-}
-
-Part SlabPart(const Eigen::AlignedBox2d& rect, double z0, double z1, const Rgb& rgb) {
-  const Eigen::Vector2d c = rect.center(), s = rect.sizes();
-  return BoxPart({c.x(), c.y(), 0.5 * (z0 + z1)}, {s.x(), s.y(), z1 - z0}, rgb);
-}
-
-Footprint RectFootprint(const Eigen::AlignedBox2d& rect) {
-  Footprint f;
-  f.centre_m = rect.center();
-  f.half_m = 0.5 * rect.sizes();
-  return f;
-}
 
 LineMap MergedWallLines(const HouseLayout& layout) {
   LineMap lines;
@@ -79,8 +59,8 @@ bool PassesThrough(const LineMap& lines, int axis, double along, double across) 
   return false;
 }
 
-void AddWalls(const HouseConfig& config, const HouseLayout& layout, Rng* rng,
-              std::vector<SceneObject>* objects) {
+void AddWalls(const HouseConfig& config, const HouseLayout& layout,
+              const std::vector<Opening>& windows, Rng* rng, std::vector<SceneObject>* objects) {
   const double t = config.wall_thickness_m, h = config.wall_height_m;
   const std::vector<Rgb> paints = {{{235, 232, 225}},
                                    {{225, 220, 205}},
@@ -97,27 +77,37 @@ void AddWalls(const HouseConfig& config, const HouseLayout& layout, Rng* rng,
         const bool butts = PassesThrough(lines, axis, ends[e], line);
         ends[e] += dir * ((butts || axis == 1) ? -0.5 * t : 0.5 * t);
       }
-      std::vector<const Doorway*> doors;
+      std::vector<Opening> openings;
       for (const Doorway& d : layout.doorways) {
         if (d.axis == axis && d.line_m == line && d.lo_m > iv.first && d.hi_m < iv.second) {
-          doors.push_back(&d);
+          openings.push_back(
+              {d.lo_m, d.hi_m, 0.0, d.top_m < 0.0 ? config.door_height_m : d.top_m, axis, line});
         }
       }
-      std::sort(doors.begin(), doors.end(),
-                [](const Doorway* a, const Doorway* b) { return a->lo_m < b->lo_m; });
+      for (const Opening& w : windows) {
+        if (w.axis == axis && w.line_m == line && w.lo_m > iv.first && w.hi_m < iv.second) {
+          openings.push_back(w);
+        }
+      }
+      std::sort(openings.begin(), openings.end(),
+                [](const Opening& a, const Opening& b) { return a.lo_m < b.lo_m; });
       SceneObject wall;
       wall.class_id = ToId(SemanticClass::kWall);
       const Rgb rgb = PickColour(rng, paints, 6);
       double cursor = ends[0];
-      for (const Doorway* d : doors) {
-        if (d->lo_m > cursor + kEps) {
+      for (const Opening& d : openings) {
+        if (d.lo_m > cursor + kEps) {
           wall.parts.push_back(SlabPart(
-              SpanRect(axis, cursor, d->lo_m, line - 0.5 * t, line + 0.5 * t), 0.0, h, rgb));
+              SpanRect(axis, cursor, d.lo_m, line - 0.5 * t, line + 0.5 * t), 0.0, h, rgb));
         }
-        wall.parts.push_back(
-            SlabPart(SpanRect(axis, d->lo_m, d->hi_m, line - 0.5 * t, line + 0.5 * t),
-                     config.door_height_m, h, rgb));
-        cursor = d->hi_m;
+        const Eigen::AlignedBox2d gap =
+            SpanRect(axis, d.lo_m, d.hi_m, line - 0.5 * t, line + 0.5 * t);
+        if (d.bottom_m > 0.0) {
+          AddWindowParts(axis, line, t, h, d, rgb, rng, &wall.parts);
+        } else if (d.top_m < h - kEps) {
+          wall.parts.push_back(SlabPart(gap, d.top_m, h, rgb));  // the lintel
+        }
+        cursor = d.hi_m;
       }
       if (ends[1] > cursor + kEps) {
         wall.parts.push_back(
@@ -133,7 +123,8 @@ void AddWalls(const HouseConfig& config, const HouseLayout& layout, Rng* rng,
 // angle into the room. Adds the leaf to its room's keep-out list.
 void AddDoor(const HouseConfig& config, const HouseLayout& layout, const Doorway& d, Rng* rng,
              std::vector<SceneObject>* objects, std::vector<std::vector<Footprint>>* keep_out) {
-  const double t = config.wall_thickness_m, w = config.door_width_m;
+  const double t = config.wall_thickness_m;
+  const double w = rng->varied() ? d.hi_m - d.lo_m : config.door_width_m;
   struct Option {
     int room;
     Eigen::AlignedBox2d leaf, handle;
@@ -194,7 +185,10 @@ void AddDoor(const HouseConfig& config, const HouseLayout& layout, const Doorway
 Structure BuildStructure(const HouseConfig& config, const HouseLayout& layout, Rng* rng) {
   Structure s;
   s.keep_out.resize(layout.rooms.size());
-  AddWalls(config, layout, rng, &s.objects);
+  const std::vector<Opening> windows =
+      rng->varied() ? PlanWindows(config, layout, rng) : std::vector<Opening>();
+  AddWalls(config, layout, windows, rng, &s.objects);
+  if (rng->varied()) AddColumns(config, layout, rng, &s.objects, &s.keep_out);
   const std::vector<Rgb> tiles = {{{200, 200, 195}}, {{180, 175, 170}}, {{225, 225, 220}}};
   for (const LayoutRoom& r : layout.rooms) {
     // Floors and ceilings span to the wall centrelines so that doorways have floor too.
@@ -209,8 +203,9 @@ Structure BuildStructure(const HouseConfig& config, const HouseLayout& layout, R
     for (const LayoutRoom& r : layout.rooms) {
       SceneObject ceiling;
       ceiling.class_id = ToId(SemanticClass::kCeiling);
+      const Rgb ceiling_rgb = rng->varied() ? WideColour(rng) : Rgb{{245, 245, 242}};
       ceiling.parts.push_back(SlabPart(r.centreline_m, config.wall_height_m,
-                                       config.wall_height_m + kFloorThicknessM, {{245, 245, 242}}));
+                                       config.wall_height_m + kFloorThicknessM, ceiling_rgb));
       s.objects.push_back(ceiling);
     }
   }
@@ -225,7 +220,9 @@ Structure BuildStructure(const HouseConfig& config, const HouseLayout& layout, R
     }
   }
   std::vector<std::vector<Footprint>> leaves(layout.rooms.size());
-  for (const Doorway& d : layout.doorways) AddDoor(config, layout, d, rng, &s.objects, &leaves);
+  for (const Doorway& d : layout.doorways) {
+    if (d.has_leaf) AddDoor(config, layout, d, rng, &s.objects, &leaves);
+  }
   for (std::size_t r = 0; r < leaves.size(); ++r) {
     s.keep_out[r].insert(s.keep_out[r].end(), leaves[r].begin(), leaves[r].end());
   }

@@ -82,6 +82,25 @@ std::shared_ptr<const TriangleMesh> ReadMesh(const YAML::Node& part, const std::
   return mesh;
 }
 
+constexpr const char* kPatternNames[] = {"none", "stripes", "checker", "noise"};
+
+// Optional: files without a texture (older ones, loaded worlds) read as TexturePattern::kNone.
+Texture ReadTexture(const YAML::Node& node, const std::string& path) {
+  Texture tex;
+  const YAML::Node pattern = Require(node, "pattern", path);
+  int k = 0;
+  while (k < 4 && (!pattern.IsScalar() || pattern.as<std::string>() != kPatternNames[k])) ++k;
+  if (k == 4) throw FieldError(pattern, path + "pattern", "expected none, stripes, checker or noise");
+  tex.pattern = static_cast<TexturePattern>(k);
+  tex.scale_m = ReadNumber(Require(node, "scale_m", path), path + "scale_m");
+  if (!(tex.scale_m > 0.0)) throw FieldError(node["scale_m"], path + "scale_m", "must be > 0");
+  tex.axis = ReadInt<int>(Require(node, "axis", path), path + "axis", 0, 2);
+  const YAML::Node rgb2 = Require(node, "rgb2", path);
+  if (!rgb2.IsSequence() || rgb2.size() != 3) throw FieldError(rgb2, path + "rgb2", "expected [r, g, b]");
+  for (int i = 0; i < 3; ++i) tex.rgb2[i] = ReadInt<std::uint8_t>(rgb2[i], path + "rgb2", 0, 255);
+  return tex;
+}
+
 Part ReadPart(const YAML::Node& node, const std::string& path) {
   Part part;
   const YAML::Node shape = Require(node, "shape", path);
@@ -102,6 +121,7 @@ Part ReadPart(const YAML::Node& node, const std::string& path) {
   const YAML::Node rgb = Require(node, "rgb", path);
   if (!rgb.IsSequence() || rgb.size() != 3) throw FieldError(rgb, path + "rgb", "expected [r, g, b]");
   for (int i = 0; i < 3; ++i) part.rgb[i] = ReadInt<std::uint8_t>(rgb[i], path + "rgb", 0, 255);
+  if (const YAML::Node tex = node["texture"]) part.texture = ReadTexture(tex, path + "texture.");
   return part;
 }
 
@@ -185,7 +205,17 @@ void EmitPart(YAML::Emitter& out, const Part& p) {
     EmitList(out, "size_m", {p.size_m.x(), p.size_m.y(), p.size_m.z()});
   }
   out << YAML::Key << "rgb" << YAML::Value << YAML::Flow << YAML::BeginSeq << int(p.rgb[0])
-      << int(p.rgb[1]) << int(p.rgb[2]) << YAML::EndSeq << YAML::EndMap;
+      << int(p.rgb[1]) << int(p.rgb[2]) << YAML::EndSeq;
+  if (p.texture.pattern != TexturePattern::kNone) {
+    const Texture& tex = p.texture;
+    out << YAML::Key << "texture" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "pattern" << YAML::Value << kPatternNames[static_cast<int>(tex.pattern)];
+    out << YAML::Key << "scale_m" << YAML::Value << tex.scale_m;
+    out << YAML::Key << "axis" << YAML::Value << tex.axis;
+    out << YAML::Key << "rgb2" << YAML::Value << YAML::Flow << YAML::BeginSeq << int(tex.rgb2[0])
+        << int(tex.rgb2[1]) << int(tex.rgb2[2]) << YAML::EndSeq << YAML::EndMap;
+  }
+  out << YAML::EndMap;
 }
 
 }  // namespace

@@ -1,0 +1,209 @@
+// The varied style's whole-house steps. Screens are clutter with a class of their own; all other
+// clutter (books, boxes, vases, small plants on tables, desks, shelves and cabinets) is built into
+// the furniture models as parts of the piece it stands on, so it takes that piece's class: our
+// catalog has no class for small objects (NYU40's "books" and "otherprop"), and a voxel of a book
+// on a shelf is best called part of the shelf.
+#include "house_varied.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "furniture_varied.h"
+
+namespace asu::sim::house {
+
+namespace {
+
+// house_furnish.cpp spends up to this budget (structure included) on furniture extras; screens
+// stay within it too.
+constexpr std::size_t kHousePartBudget = 360;
+constexpr std::size_t kHouseTriangleBudget = 7000;
+
+struct Cost {
+  std::size_t parts = 0, triangles = 0;
+  void add(const SceneObject& o) {
+    std::vector<WorldTriangle> scratch;
+    for (const Part& p : o.parts) AppendWorldTriangles(p, o.class_id, 0, 16, &scratch);
+    parts += o.parts.size();
+    triangles += scratch.size();
+  }
+};
+
+Cost HouseCost(const std::vector<SceneObject>& structure, const Furnishing& furnishing) {
+  Cost cost;
+  for (const SceneObject& o : structure) cost.add(o);
+  for (const SceneObject& o : furnishing.objects) cost.add(o);
+  return cost;
+}
+
+bool WithinBudget(const Cost& c) {
+  return c.parts <= kHousePartBudget && c.triangles <= kHouseTriangleBudget;
+}
+
+// The highest upright box or cylinder top of the object between 0.3 and 1.3 m, at least 0.1 m^2
+// (a cylinder counts by its inscribed square): the face frame (centre of the top face, z up, x
+// and y along the part) and its extents. With only_topmost, nothing of the object may be higher
+// (a bookshelf's inner boards hold books).
+bool TopSurface(const SceneObject& o, bool only_topmost, Isometry3d* T_map_face,
+                Eigen::Vector2d* size_m) {
+  double best = -1.0, highest = 0.0;
+  for (const Part& p : o.parts) highest = std::max(highest, PartBounds(p).max().z());
+  for (const Part& p : o.parts) {
+    if (p.shape != ShapeType::kBox && p.shape != ShapeType::kCylinder) continue;
+    if (p.T_map_part.linear()(2, 2) < 0.999) continue;
+    const Eigen::Vector2d size = p.shape == ShapeType::kBox
+                                     ? Eigen::Vector2d(p.size_m.x(), p.size_m.y())
+                                     : Eigen::Vector2d::Constant(std::sqrt(2.0) * p.size_m.x());
+    const double top = p.T_map_part.translation().z() + 0.5 * p.size_m.z();
+    if (top < 0.3 || top > 1.3 || size.prod() < 0.1 || top <= best) continue;
+    best = top;
+    *T_map_face = p.T_map_part;
+    T_map_face->translation().z() = top;
+    *size_m = size;
+  }
+  return best > 0.0 && (!only_topmost || best >= highest - 1e-6);
+}
+
+// How much of each end of a desk top is kept for clutter; the screen stays between.
+double DeskEndWidth(double top_width_m) { return std::min(0.25, 0.2 * top_width_m); }
+
+// A flat screen on a foot, in the frame of the desk top's upper face centre (+y the desk front).
+std::vector<Part> ScreenParts(double top_width_m, double top_depth_m, Rng* rng) {
+  const double room_m = top_width_m - 2 * DeskEndWidth(top_width_m) - 0.12;
+  const double w = std::min(Uniform(rng, 0.45, 0.75), room_m);
+  const double h = w * Uniform(rng, 0.5, 0.65);
+  const double lift = Uniform(rng, 0.06, 0.16), y = -0.5 * top_depth_m + Uniform(rng, 0.1, 0.18);
+  const Rgb body = Chance(rng, 0.7) ? Rgb{{25, 25, 28}} : WideColour(rng);
+  const Rgb glass = {{12, 12, 16}};
+  std::vector<Part> parts;
+  parts.push_back(BoxPart({0, y, 0.008}, {0.22, 0.16, 0.016}, body));
+  parts.push_back(BoxPart({0, y - 0.02, 0.5 * (lift + 0.016)}, {0.05, 0.03, lift}, body));
+  parts.push_back(BoxPart({0, y + 0.01, lift + 0.5 * h}, {w, 0.03, h}, body));
+  parts.push_back(BoxPart({0, y + 0.027, lift + 0.5 * h}, {w - 0.02, 0.004, h - 0.02}, glass));
+  return parts;
+}
+
+}  // namespace
+
+HouseConfig VariedDimensions(const HouseConfig& config, Rng* rng) {
+  HouseConfig c = config;
+  c.wall_height_m = Uniform(rng, 2.3, 3.2);
+  c.wall_thickness_m = Uniform(rng, 0.08, std::min(0.25, 2.0 * config.robot_radius_m));
+  c.door_height_m = Uniform(rng, 2.0, std::min(2.2, c.wall_height_m - 0.1));
+  return c;
+}
+
+void AddDeskScreens(const std::vector<SceneObject>& structure, Furnishing* furnishing, Rng* rng) {
+  Cost cost = HouseCost(structure, *furnishing);
+  furnishing->support_of.resize(furnishing->objects.size(), -1);
+  const std::size_t pieces = furnishing->objects.size();
+  for (std::size_t i = 0; i < pieces; ++i) {
+    const SceneObject& desk = furnishing->objects[i];
+    if (desk.class_id != ToId(SemanticClass::kDesk) || desk.parts.empty() || !Chance(rng, 0.75)) {
+      continue;
+    }
+    const Part& top = desk.parts.front();
+    SceneObject screen;
+    screen.class_id = ToId(SemanticClass::kTelevision);
+    Isometry3d T_map_face = top.T_map_part;
+    T_map_face.translation() += T_map_face.linear() * Vector3d(0, 0, 0.5 * top.size_m.z());
+    for (Part p : ScreenParts(top.size_m.x(), top.size_m.y(), rng)) {
+      p.T_map_part = T_map_face * p.T_map_part;
+      screen.parts.push_back(p);
+    }
+    Cost after = cost;
+    after.add(screen);
+    if (!WithinBudget(after)) break;
+    cost = after;
+    furnishing->objects.push_back(screen);
+    furnishing->room_of.push_back(furnishing->room_of[i]);
+    furnishing->support_of.push_back(static_cast<int>(i));
+  }
+}
+
+void AddSurfaceClutter(const std::vector<SceneObject>& structure, Furnishing* furnishing,
+                       Rng* rng) {
+  Cost cost = HouseCost(structure, *furnishing);
+  // In a random order, so that a house that runs out of budget is not cluttered room by room.
+  std::vector<std::size_t> order(furnishing->objects.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), *rng);
+  for (std::size_t i : order) {
+    SceneObject& o = furnishing->objects[i];
+    const SemanticClass c = static_cast<SemanticClass>(o.class_id);
+    if (c != SemanticClass::kTable && c != SemanticClass::kDesk && c != SemanticClass::kCabinet &&
+        c != SemanticClass::kNightStand && c != SemanticClass::kOtherFurniture &&
+        c != SemanticClass::kBookshelf) {
+      continue;
+    }
+    Isometry3d T_map_face;
+    Eigen::Vector2d size;
+    if (!Chance(rng, 0.7) ||
+        !TopSurface(o, c == SemanticClass::kBookshelf, &T_map_face, &size)) {
+      continue;
+    }
+    std::vector<Part> items;
+    if (c == SemanticClass::kDesk) {  // the middle is for the screen and the keyboard
+      const double end_w = DeskEndWidth(size.x());
+      const double s = Chance(rng, 0.5) ? 1.0 : -1.0;
+      AddClutter(s * 0.5 * (size.x() - end_w - 0.04), 0, 0, end_w, size.y() - 0.08, 0.3, 2, rng,
+                 &items);
+    } else {
+      AddClutter(0, 0, 0, size.x() - 0.08, size.y() - 0.08, 0.35, 3, rng, &items);
+    }
+    SceneObject clutter;
+    clutter.class_id = o.class_id;
+    for (Part& p : items) {
+      p.T_map_part = T_map_face * p.T_map_part;
+      clutter.parts.push_back(p);
+    }
+    Cost after = cost;
+    after.add(clutter);
+    if (!WithinBudget(after)) continue;
+    cost = after;
+    o.parts.insert(o.parts.end(), clutter.parts.begin(), clutter.parts.end());
+  }
+}
+
+void AddTextures(std::vector<SceneObject>* objects, Rng* rng) {
+  for (SceneObject& o : *objects) {
+    const SemanticClass c = static_cast<SemanticClass>(o.class_id);
+    Texture tex;
+    const double pick = Uniform(rng, 0.0, 1.0);
+    if (c == SemanticClass::kFloor) {
+      if (pick < 0.35) {  // planks
+        tex = {TexturePattern::kStripes, Uniform(rng, 0.08, 0.25), UniformInt(rng, 0, 1), {}};
+      } else if (pick < 0.6) {  // tiles
+        tex = {TexturePattern::kChecker, Uniform(rng, 0.2, 0.6), 0, {}};
+      } else if (pick < 0.75) {
+        tex = {TexturePattern::kNoise, Uniform(rng, 0.03, 0.3), 0, {}};
+      }
+    } else if (c == SemanticClass::kWall || c == SemanticClass::kCeiling) {
+      if (pick < 0.2) {  // wallpaper stripes, alternating along the run
+        tex = {TexturePattern::kStripes, Uniform(rng, 0.04, 0.3), -1, {}};
+      } else if (pick < 0.35) {
+        tex = {TexturePattern::kNoise, Uniform(rng, 0.05, 0.4), 0, {}};
+      } else if (pick < 0.42) {
+        tex = {TexturePattern::kChecker, Uniform(rng, 0.3, 0.8), 0, {}};
+      }
+    } else if (pick < 0.3) {  // furniture and doors: grain, weave, speckle
+      const TexturePattern patterns[] = {TexturePattern::kStripes, TexturePattern::kChecker,
+                                         TexturePattern::kNoise};
+      tex = {patterns[UniformInt(rng, 0, 2)], Uniform(rng, 0.015, 0.15), UniformInt(rng, 0, 2),
+             {}};
+    }
+    if (tex.pattern == TexturePattern::kNone) continue;
+    const bool contrast = Chance(rng, 0.3);
+    const Rgb second = WideColour(rng);
+    const double shade = Chance(rng, 0.5) ? Uniform(rng, 0.55, 0.85) : Uniform(rng, 1.15, 1.5);
+    for (Part& p : o.parts) {
+      p.texture = tex;
+      if (tex.axis < 0) {  // along the longer horizontal side of the part
+        p.texture.axis = std::abs(p.size_m.x()) >= std::abs(p.size_m.y()) ? 0 : 1;
+      }
+      p.texture.rgb2 = contrast ? second : Shade(p.rgb, shade);
+    }
+  }
+}
+
+}  // namespace asu::sim::house

@@ -1,0 +1,31 @@
+// Internal to the house generator: the varied style's whole-house steps (dimensions drawn per
+// house, screens on desks, procedural textures).
+#pragma once
+
+#include <vector>
+
+#include "house_layout.h"
+
+namespace asu::sim::house {
+
+// Ceiling height 2.3-3.2 m, wall thickness 0.08-0.25 m (at most twice the robot radius, as
+// validate() demands) and door height 2.0-2.2 m (below the ceiling) drawn for one house.
+HouseConfig VariedDimensions(const HouseConfig& config, Rng* rng);
+
+// A screen (class television: NYU40 labels monitors as televisions) on the back of some desks,
+// as an object of its own that stands on the desk (support_of), while the house stays within
+// the renderer's part and triangle budget. A desk's first part is its top (MakeDesk builds it so).
+void AddDeskScreens(const std::vector<SceneObject>& structure, Furnishing* furnishing, Rng* rng);
+
+// Small clutter (books, boxes, vases, bowls, potted plants) on the top surface of some tables,
+// desks (at the ends, clear of the screen), cabinets, night stands, dressers and low shelves, as
+// parts of the piece it stands on, while the house stays within the part and triangle budget.
+void AddSurfaceClutter(const std::vector<SceneObject>& structure, Furnishing* furnishing,
+                       Rng* rng);
+
+// Procedural textures (wood-like stripes, tiles, speckle) on some walls, floors, ceilings, doors
+// and furniture; every part of an object gets the same pattern, its second colour a shade of the
+// part's own colour or a contrasting one.
+void AddTextures(std::vector<SceneObject>* objects, Rng* rng);
+
+}  // namespace asu::sim::house
