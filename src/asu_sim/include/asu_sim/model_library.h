@@ -50,7 +50,7 @@ struct ModelLibrary {
 
 // How MakeLibraryModel prepares a model.
 struct LibraryModelOptions {
-  std::size_t max_triangles = 1500;  // per model; coarser decimation until it fits
+  std::size_t max_triangles = 1200;  // per model; coarser decimation until it fits
   double decimation_cell_m = 0.02;   // first grid cell tried when a model has more triangles
   double scale_spread = 0.15;        // scale drawn from [1 - spread, 1 + spread] (then clamped)
   Status validate() const;

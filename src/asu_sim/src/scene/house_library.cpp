@@ -50,6 +50,14 @@ void ClassPalettes(ClassId class_id, Rng* rng, const std::vector<Rgb>** primary,
   }
 }
 
+// Tables and seating stand in groups whose use depends on their height (a coffee table before
+// a sofa, chairs at a dining table).
+bool HeightMatters(ClassId class_id) {
+  const SemanticClass c = static_cast<SemanticClass>(class_id);
+  return c == SemanticClass::kTable || c == SemanticClass::kChair || c == SemanticClass::kSofa ||
+         c == SemanticClass::kDesk;
+}
+
 }  // namespace
 
 FurnitureModel MakeLibraryFurniture(const LibraryModel& model, Rng* rng) {
@@ -96,12 +104,23 @@ FurnitureModel LibrarySwapper::operator()(FurnitureModel piece) {
   const ClassId class_id = ToId(piece.semantic_class);
   const std::vector<const LibraryModel*> of_class = LibraryModelsOfClass(*library_, class_id);
   if (of_class.empty() || !Chance(rng_, fraction_)) return piece;
+  double piece_height_m = 0.0;
+  for (const Part& p : piece.parts) {
+    piece_height_m = std::max(piece_height_m, PartBounds(p).max().z());
+  }
+  const bool height_matters = HeightMatters(class_id);
   std::vector<const LibraryModel*> fitting;
   for (const LibraryModel* m : of_class) {
     const bool small_enough =
         m->size_m.x() * m->min_scale <= 2.0 * piece.half_m.x() + kLibrarySizeSlackM &&
         m->size_m.y() * m->min_scale <= 2.0 * piece.half_m.y() + kLibrarySizeSlackM;
-    if (small_enough && triangles_ + m->triangles <= kLibraryTriangleBudget) fitting.push_back(m);
+    const bool height_fits =
+        !height_matters ||
+        (m->size_m.z() * m->min_scale <= piece_height_m + kLibraryHeightSlackM &&
+         m->size_m.z() * m->max_scale >= piece_height_m - kLibraryHeightSlackM);
+    if (small_enough && height_fits && triangles_ + m->triangles <= kLibraryTriangleBudget) {
+      fitting.push_back(m);
+    }
   }
   if (fitting.empty()) return piece;
   const LibraryModel& chosen = *fitting[UniformInt(rng_, 0, static_cast<int>(fitting.size()) - 1)];

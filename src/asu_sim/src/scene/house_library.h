@@ -13,10 +13,13 @@ namespace asu::sim::house {
 
 // Library pieces in one house together stay within this many triangles (counted when swapped
 // in, whether or not the piece then finds a place), on top of the generator's own budget.
-constexpr std::size_t kLibraryTriangleBudget = 7500;
+constexpr std::size_t kLibraryTriangleBudget = 5000;
 // A library model replaces a piece only when, at its smallest scale, it is no wider and no
 // deeper than the piece by more than this: the room programs size pieces to their rooms.
 constexpr double kLibrarySizeSlackM = 0.4;
+// Tables, desks and seating also match the piece's height within this, at some scale of their
+// range (a bar table does not stand in for a coffee table); other classes match by footprint.
+constexpr double kLibraryHeightSlackM = 0.25;
 
 // A library model as a generator piece: scaled by a factor from [min_scale, max_scale] with a
 // small per-axis variation (+-4 %, kept within the range), every part given a random colour from

@@ -176,6 +176,15 @@ TEST(HouseLibrary, SwapperKeepsPiecesItHasNoFittingModelFor) {
   EXPECT_EQ(swap(small_cabinet).kind, "lib:crate_cabinet");
   EXPECT_EQ(swap.swapped(), 1u);
   EXPECT_EQ(swap.triangles(), lib->models[3].triangles);
+  // Tables match by height too: the 0.74 m slab is no stand-in for a 0.3 m low table.
+  house::FurnitureModel low_table;
+  low_table.semantic_class = SemanticClass::kTable;
+  low_table.kind = "coffee_table";
+  low_table.half_m = {0.6, 0.4};
+  low_table.parts = {Box({0, 0, 0.15}, {1.2, 0.8, 0.3})};
+  EXPECT_EQ(swap(low_table).kind, "coffee_table");
+  low_table.parts = {Box({0, 0, 0.375}, {1.2, 0.8, 0.75})};
+  EXPECT_EQ(swap(low_table).kind, "lib:slab_table");
 }
 
 }  // namespace

@@ -182,6 +182,7 @@ TEST_F(PalLibraryTest, GeneratedHousesHoldLibraryPiecesAndStayReachable) {
       EXPECT_LT(box.max().z(), s.wall_height_m) << o.name;
     }
     EXPECT_GE(library_pieces, 3);
+    EXPECT_LE(SceneTriangles(s, 16).size(), 12000u);  // the default houses' budget
     EXPECT_TRUE(UnreachableRooms(s, BuildFreeSpaceGrid(s, config.robot_radius_m)).empty());
     EXPECT_TRUE(UnreachableRooms(s, BuildFreeSpaceGrid(s, config.robot_radius_m +
                                                               config.clearance_m))
