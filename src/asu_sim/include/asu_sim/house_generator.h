@@ -42,7 +42,8 @@ struct HouseConfig {
   // --- Furniture that other people made (issue #19; see asu_sim/model_library.h). With a
   // library, each piece of a class the library has is, with probability library_fraction, made
   // from a random library model of that class instead (random scale within the model's range,
-  // random colours), placed by the same rules. nullptr: no library, houses exactly as without.
+  // random colours), placed by the same rules, and named "<class>_<id>/<model>" (e.g.
+  // "chair_12/ikea_folke_chair"). nullptr (or library_fraction 0): houses exactly as without.
   std::shared_ptr<const ModelLibrary> model_library;
   double library_fraction = 0.5;  // in [0, 1]
   // --- end of the library block.
