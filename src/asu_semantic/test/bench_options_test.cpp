@@ -79,6 +79,9 @@ TEST(BenchOptions, WorldsRepeatAndMissingFilesAreNamed) {
   Status s = Parse({"--world", a.c_str(), "--world", "/nonexistent/mall.world"}, &m);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("--world /nonexistent/mall.world"), std::string::npos) << s.message();
+  const std::string model = TempFile("worlds_a", "net.onnx");
+  s = Parse({"--world", model.c_str()}, &m);
+  EXPECT_NE(s.message().find(model), std::string::npos) << s.message();
   BenchOptions twice;
   s = Parse({"--world", a.c_str(), "--world", a_again.c_str()}, &twice);
   ASSERT_FALSE(s.ok());

@@ -159,8 +159,11 @@ Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
       o->bookstore_path = value;
     } else if (key == "--world") {
       std::error_code ec;
+      const std::string ext = std::filesystem::path(value).extension().string();
       if (!std::filesystem::is_regular_file(value, ec)) {
         s = Status::Error(key + " " + value + ": no such file");
+      } else if (ext != ".world" && ext != ".sdf" && ext != ".yaml" && ext != ".yml") {
+        s = Status::Error(key + " " + value + ": expected a .world, .sdf, .yaml or .yml file");
       } else {
         o->worlds.push_back({value, WorldKey(value), ""});
       }
