@@ -10,7 +10,8 @@
 #                             [--model-library DIR|none] [-- BENCH_OPTIONS...]
 # Options after -- go to asu_semantic_bench (e.g. --frames 300, --window-pairs 2, --world-frames).
 # The bookstore is read from ../shared/worlds (reported skipped when absent); --model-library
-# defaults to ../shared/models/pal_furniture (the split is skipped when it or the split is absent).
+# defaults to ../shared/models/<splits.json models.library> (pal_furniture); the split is skipped
+# when the folder or splits.json models.heldout is absent.
 # onnxruntime (PyPI) is installed into a virtual environment under out/ on first use; the tests
 # never need it. The targets are checked and printed; the script exits 0 whatever they say.
 # ASU_SKIP_BUILD=1 skips the build when the program is built already; ASU_SEMANTIC_BENCH=PATH
@@ -23,7 +24,7 @@ SEEDS=""
 MODEL="$PKG/model/semnet_v1.onnx"
 EXTRA=()
 WORLDS=()
-LIBRARY="$ROOT/../shared/models/pal_furniture"
+LIBRARY=""  # default: ../shared/models/<splits.json models.library, else pal_furniture>
 while (($#)); do
   case "$1" in
     --json) JSON="$2"; shift 2 ;;
@@ -67,6 +68,12 @@ trap 'rm -rf "$WORK"' EXIT
 cp "$MODEL" "$WORK/model.onnx"
 BOOKSTORE="$ROOT/../shared/worlds/aws_bookstore/worlds/bookstore.world"
 # The held-out models: splits.json "models" "heldout" (a list or "a,b,c"), in the library folder.
+if [[ -z "$LIBRARY" ]]; then
+  LIBRARY="$ROOT/../shared/models/$(/usr/bin/python3 -c "
+import json, sys
+print(json.load(open(sys.argv[1])).get('models', {}).get('library', 'pal_furniture'))" \
+    "$PKG/training/splits.json")"
+fi
 HELDOUT=()
 if [[ "$LIBRARY" != none && -d "$LIBRARY" ]]; then
   NAMES=$(/usr/bin/python3 -c "
@@ -78,6 +85,8 @@ print(m if isinstance(m, str) else ','.join(m))" "$PKG/training/splits.json")
   else
     echo "bench_semantic.sh: splits.json has no models.heldout: held-out-model split skipped"
   fi
+elif [[ "$LIBRARY" == none ]]; then
+  echo "bench_semantic.sh: --model-library none: held-out-model split skipped"
 else
   echo "bench_semantic.sh: model library $LIBRARY absent: held-out-model split skipped"
 fi
