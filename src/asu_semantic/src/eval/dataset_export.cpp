@@ -4,22 +4,31 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "asu_sim/survey_trajectory.h"
 #include "asu_core/timing.h"
 #include "asu_fusion/tsdf_integrator.h"
+#include "asu_semantic/eval/dataset_settings.h"
 #include "asu_semantic/eval/npy_writer.h"
 #include "asu_semantic/semantic_input.h"
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/house_generator.h"
+#include "asu_sim/kinect_sensor.h"
 #include "asu_sim/navigability.h"
 #include "asu_sim/renderer.h"
 
 namespace asu::semantic {
 
 namespace fs = std::filesystem;
+
+sim::DepthNoiseConfig DatasetDefaultNoise() {
+  sim::DepthNoiseConfig noise;
+  noise.model = sim::DepthNoiseModel::kKinectV1;
+  return noise;
+}
 
 Status DatasetExportConfig::validate() const {
   if (out_dir.empty()) return Status::Error("out_dir: must not be empty");
@@ -50,6 +59,8 @@ Status DatasetExportConfig::validate() const {
   if (!(survey_clearance_m >= 0.0) || !std::isfinite(survey_clearance_m)) {
     return Status::Error("survey_clearance_m: must be >= 0 and finite");
   }
+  if (Status s = noise.validate(); !s.ok()) return Status::Error("noise: " + s.message());
+  if (Status s = pose_error.validate(); !s.ok()) return Status::Error("pose_error: " + s.message());
   return Status::Ok();
 }
 
@@ -143,7 +154,9 @@ nlohmann::json SettingsJson(const DatasetExportConfig& config, std::uint32_t see
           {"step_m", config.step_m},
           {"area_min_m2", config.area_min_m2},
           {"area_max_m2", config.area_max_m2},
-          {"survey_clearance_m", config.survey_clearance_m}};
+          {"survey_clearance_m", config.survey_clearance_m},
+          {"depth_sensor", DepthSensorSettingsJson(config.noise)},
+          {"pose_error", PoseErrorSettingsJson(config.pose_error)}};
 }
 
 // Ok with *exists = false when dir has no meta.json; an error when it has one made otherwise.
@@ -161,11 +174,16 @@ Status CheckExisting(const std::string& dir, const nlohmann::json& settings, boo
     return Status::Error(meta_path.string() + ": unreadable (" + e.what() +
                          "); delete the folder to rewrite it");
   }
+  const nlohmann::json legacy = LegacyDatasetSettings();
   for (auto it = settings.begin(); it != settings.end(); ++it) {
-    if (!meta.contains(it.key()) || meta[it.key()] != it.value()) {
+    const bool recorded = meta.contains(it.key());
+    if (!recorded && legacy.contains(it.key()) && legacy[it.key()] == it.value()) continue;
+    if (!recorded || meta[it.key()] != it.value()) {
       return Status::Error(meta_path.string() + ": made with " + it.key() + " = " +
-                           (meta.contains(it.key()) ? meta[it.key()].dump() : "(none)") + ", not " +
-                           it.value().dump() + "; use another --out or delete it");
+                           (recorded ? meta[it.key()].dump()
+                                     : legacy.contains(it.key()) ? legacy[it.key()].dump()
+                                                                 : "(none)") +
+                           ", not " + it.value().dump() + "; use another --out or delete it");
     }
   }
   stats->num_blocks = meta.value("num_blocks", std::size_t{0});
@@ -312,11 +330,15 @@ Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t see
                                " poses, fewer than " + std::to_string(missing.back()));
   }
 
-  sim::RenderConfig render_config;  // Kinect v1, Gaussian depth noise
+  sim::RenderConfig render_config;  // Kinect v1 intrinsics and range
+  render_config.noise = config.noise;
   render_config.noise.seed = seed;
   if (Status s = render_config.validate(); !s.ok())
     return SeedError(seed, "render: " + s.message());
-  sim::Renderer renderer(scene, render_config);
+  sim::Renderer renderer(scene, sim::RendererConfigFor(render_config));
+  const std::unique_ptr<sim::KinectSensor> kinect = sim::MakeKinectSensor(render_config);
+  // Its own stream: the same seed's depth noise must not replay it.
+  PoseErrorModel pose_error(config.pose_error, std::uint64_t{seed} ^ 0x506F73654572726Full);
   const fusion::TsdfConfig tsdf_config;
   fusion::TsdfVolume volume(tsdf_config);
   fusion::TsdfIntegrator integrator;
@@ -332,12 +354,14 @@ Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t see
     }
     Stopwatch step;
     renderer.render(T_map_optical, &frame);
+    if (kinect) kinect->apply(render_config.camera, &frame);
+    const Isometry3d T_map_fused = pose_error.next(T_map_optical);
     summary->render_seconds += step.elapsedMs() / 1000.0;
     step.restart();
     const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
     const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
     fusion::IntegrationResult result;
-    if (Status s = integrator.integrate(depth, &color, render_config.camera, T_map_optical, &volume,
+    if (Status s = integrator.integrate(depth, &color, render_config.camera, T_map_fused, &volume,
                                         &result);
         !s.ok()) {
       return SeedError(seed, "frame " + std::to_string(i) + ": integration: " + s.message());

@@ -1,5 +1,6 @@
 // The training dataset of the semantic network: for one seed, a generated house is surveyed with
-// the noisy simulated Kinect and fused into a TSDF volume; at chosen frame counts (the partial
+// the simulated Kinect (by default the full Kinect v1 model: axial noise, disparity steps and
+// missing returns) and fused into a TSDF volume from poses with a drifting localisation error; at chosen frame counts (the partial
 // volumes the robot meets online) the whole volume is written with the ground-truth targets of
 // its surface voxels (label_targets.h) as one snapshot folder:
 //   <out_dir>/<split>/s<seed>_f<frames>/
@@ -24,6 +25,8 @@
 #include "asu_core/status.h"
 #include "asu_fusion/tsdf_volume.h"
 #include "asu_semantic/eval/label_targets.h"
+#include "asu_semantic/eval/pose_error.h"
+#include "asu_sim/depth_noise.h"
 #include "asu_sim/house_generator.h"
 #include "asu_sim/robot_physics.h"
 #include "asu_sim/scene.h"
@@ -32,6 +35,9 @@ namespace asu::semantic {
 
 constexpr int kDatasetFormat = 1;
 constexpr std::int8_t kUnobservedTsdfCode = -128;
+
+// The dataset's default sensor: kinect_v1 with its default artefacts.
+sim::DepthNoiseConfig DatasetDefaultNoise();
 
 struct DatasetExportConfig {
   std::string out_dir;  // snapshots go to out_dir/split/
@@ -46,7 +52,14 @@ struct DatasetExportConfig {
   // 0.2 m only with a margin below 0.3 m, and a survey confined to one room is not what the
   // robot meets exploring a house.
   double survey_clearance_m = sim::HouseConfig().clearance_m;
-  Status validate() const;  // names the offending field
+  // The sensor: the depth noise model and its settings (the seed is the house seed's). meta.json
+  // records them; snapshots from before they were recorded count as gaussian 0.03 m, no pose
+  // error (what the export did then).
+  sim::DepthNoiseConfig noise = DatasetDefaultNoise();
+  // The pose fusion is given: the true pose plus this drifting error (disabled when every sigma
+  // is 0); the frames are rendered at the true pose.
+  PoseErrorConfig pose_error;
+  Status validate() const;  // names the offending field ("noise.", "pose_error." prefixes)
 };
 
 // The target floor area of seed's house: uniform in [min_m2, max_m2], from a fixed hash of seed.
