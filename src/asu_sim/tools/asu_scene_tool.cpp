@@ -1,6 +1,7 @@
 // asu_scene_tool: generate, inspect, render and take ground truth from scenes without ROS.
 //   generate --seed N --out FILE [--area M2] [--rooms N] [--min-area M2] [--max-area M2]
-//            [--model-library DIR (Gazebo model folders)] [--library-fraction F (0.5)]
+//            [--model-library DIR (Gazebo model folders)] [--model-library-classes FILE (class map)]
+//            [--library-fraction F (0.5)]
 //            [--house-style classic|varied (classic)]
 //   info SCENE_OR_WORLD [--json OUT] [--class-map FILE]
 //   render SCENE --pose x,y,yaw,pan --out DIR [--noise none|gaussian|kinect] [--noise-seed N]
@@ -32,7 +33,7 @@ using namespace asu::sim;
 
 constexpr const char* kUsage =
     "usage: asu_scene_tool generate --seed N --out FILE.yaml [--area M2] [--rooms N] [--min-area M2] [--max-area M2]\n"
-    "                                [--model-library DIR] [--library-fraction F]\n"
+    "                                [--model-library DIR [--model-library-classes FILE]] [--library-fraction F]\n"
     "                                [--house-style classic|varied]\n"
     "       asu_scene_tool info SCENE [--json OUT] [--class-map FILE]\n"
     "       asu_scene_tool render SCENE --pose x,y,yaw,pan --out DIR [--noise MODEL] [--noise-seed N]\n"
@@ -128,7 +129,9 @@ int Generate(const Args& args) {
   if (args.has("model-library")) {
     auto library = std::make_shared<ModelLibrary>();
     std::vector<std::string> warnings;
-    if (Status s = LoadModelLibrary(args.get("model-library"), ModelLibraryOptions(), library.get(), &warnings);
+    ModelLibraryOptions library_options;
+    library_options.class_map_path = args.get("model-library-classes");  // empty: built-in map
+    if (Status s = LoadModelLibrary(args.get("model-library"), library_options, library.get(), &warnings);
         !s.ok()) {
       return Fail(s.message());
     }
