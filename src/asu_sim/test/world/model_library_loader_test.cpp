@@ -273,7 +273,8 @@ TEST_F(ModelFolderTest, BrokenModelsAreSkippedWithAWarningNamingTheFolder) {
   for (const char* folder : {"broken_table", "meshless_cabinet", "mystery_object", "notes"}) {
     bool named = false;
     for (const std::string& w : warnings) {
-      named = named || (w.find(folder) != std::string::npos && w.find("skipped") != std::string::npos);
+      named = named || (w.find(folder) != std::string::npos &&
+                        w.find("skipped") != std::string::npos);
     }
     EXPECT_TRUE(named) << folder << " not named in a skip warning";
   }
