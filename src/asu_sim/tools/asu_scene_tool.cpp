@@ -25,6 +25,7 @@
 #include "asu_sim/scene_io.h"
 #include "asu_sim/scene_source.h"
 #include "asu_sim/simulator.h"
+#include "asu_sim/world_loader.h"
 
 namespace {
 
@@ -150,17 +151,58 @@ int Generate(const Args& args) {
     int pieces = 0;
     for (const SceneObject& o : scene.objects) pieces += o.name.find('/') != std::string::npos;
     std::printf("%d library pieces, %zu triangles in the house\n", pieces, SceneTriangles(scene).size());
-  }  if (Status s = SaveScene(scene, args.get("out")); !s.ok()) return Fail(s.message());
+  }
+  if (Status s = SaveScene(scene, args.get("out")); !s.ok()) return Fail(s.message());
   std::printf("generated %s: %zu rooms, %.1f m2, %zu objects, %zu parts in %.1f ms -> %s\n", scene.name.c_str(),
               scene.rooms.size(), scene.floor_area_m2, scene.objects.size(), scene.numParts(), ms,
               args.get("out").c_str());
   return 0;
 }
 
+bool IsWorldPath(const std::string& path) {
+  for (const char* suffix : {".world", ".sdf"}) {
+    const std::string s = suffix;
+    if (path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0) return true;
+  }
+  return false;
+}
+
+// A Gazebo world with its whole load report (LoadSceneFromRequest keeps only loaded and skipped
+// lines). The report is printed to stderr whether or not the load succeeds.
+Status LoadWorldWithReport(const Args& args, Scene* scene, WorldLoadReport* report,
+                           std::vector<std::string>* lines) {
+  const std::string map_path = args.has("class-map") ? args.get("class-map") : DefaultClassMapPath();
+  ClassMap map;
+  if (Status s = ClassMap::Load(map_path, &map); !s.ok()) return s;
+  const Status s = LoadGazeboWorld(args.scene, map, WorldLoadOptions(), scene, report);
+  if (s.ok()) {
+    lines->push_back("loaded world " + args.scene + ": " + std::to_string(report->models_loaded) +
+                     " models, " + std::to_string(report->parts_loaded) + " parts");
+  }
+  for (const std::string& f : report->fallbacks) lines->push_back("fallback: " + f);
+  for (const std::string& k : report->skipped) lines->push_back("skipped: " + k);
+  for (const std::string& w : report->warnings) lines->push_back("warning: " + w);
+  for (const std::string& line : *lines) std::cerr << line << "\n";
+  return s;
+}
+
+void PrintList(const char* title, const std::vector<std::string>& lines) {
+  std::printf("  %s: %zu\n", title, lines.size());
+  for (const std::string& line : lines) std::printf("    %s\n", line.c_str());
+}
+
 int Info(const Args& args) {
   Scene scene;
   std::vector<std::string> report;
-  if (Status s = LoadAnyScene(args, &scene, &report); !s.ok()) return Fail(s.message());
+  WorldLoadReport world_report;
+  if (IsWorldPath(args.scene)) {
+    if (Status s = LoadWorldWithReport(args, &scene, &world_report, &report); !s.ok()) {
+      return Fail(s.message());
+    }
+  } else {
+    if (Status s = LoadAnyScene(args, &scene, &report); !s.ok()) return Fail(s.message());
+    world_report.skipped = scene.skipped;  // what a scene file's loader left out, if anything
+  }
   std::map<std::string, int> classes;
   for (const SceneObject& o : scene.objects) ++classes[ClassName(o.class_id)];
   const Eigen::AlignedBox3d b = scene.bounds();
@@ -173,16 +215,20 @@ int Info(const Args& args) {
   j["classes"] = classes;
   j["area_m2"] = scene.floor_area_m2;
   j["rooms"] = scene.rooms.size();
-  j["skipped"] = scene.skipped;
-  j["load_report"] = report;  // what was loaded, fallbacks used, what was skipped and why
+  j["skipped"] = world_report.skipped;      // not loaded: "what: why"
+  j["warnings"] = world_report.warnings;    // loaded, but worth a look
+  j["fallbacks"] = world_report.fallbacks;  // visual meshes replaced by collision geometry
+  j["loaded"] = world_report.loaded;        // "model -> class (parts)", worlds only
+  j["load_report"] = report;  // the lines above as printed to stderr while loading
   j["bounds_min_m"] = {b.min().x(), b.min().y(), b.min().z()};
   j["bounds_max_m"] = {b.max().x(), b.max().y(), b.max().z()};
   j["start_pose"] = {{"x_m", scene.start_pose.x_m}, {"y_m", scene.start_pose.y_m}, {"yaw_rad", scene.start_pose.yaw_rad}};
   std::printf("%s (%s)\n  %zu objects, %zu parts, %zu rooms, %.1f m2 of floor\n", scene.name.c_str(),
               scene.source.c_str(), scene.objects.size(), scene.numParts(), scene.rooms.size(), scene.floor_area_m2);
   for (const auto& [name, count] : classes) std::printf("  %-16s %d\n", name.c_str(), count);
-  std::printf("  skipped: %zu\n", scene.skipped.size());
-  for (const std::string& s : scene.skipped) std::printf("    %s\n", s.c_str());
+  PrintList("skipped", world_report.skipped);
+  PrintList("warnings", world_report.warnings);
+  if (!world_report.fallbacks.empty()) PrintList("fallbacks", world_report.fallbacks);
   if (args.has("json")) {
     std::ofstream out(args.get("json"));
     out << j.dump(2) << "\n";

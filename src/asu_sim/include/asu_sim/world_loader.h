@@ -47,16 +47,25 @@ struct WorldLoadReport {
   std::vector<std::string> loaded;     // "model_name -> class (parts)"
   std::vector<std::string> skipped;    // "what: why"
   std::vector<std::string> fallbacks;  // visual meshes replaced by collision geometry
-  std::vector<std::string> warnings;   // loaded, but worth a look (e.g. file name case differs)
+  std::vector<std::string> warnings;   // loaded, but worth a look: invalid inertia, a missing
+                                       // texture, a file name whose case differs, sdformat's
+                                       // messages
   double free_floor_area_m2 = 0.0;     // floor not covered by objects below robot_height_m
   bool start_pose_free = false;        // false: no free spot, start_pose is the floor centre
 };
 
-// Errors name the file (and line where sdformat gives one): a missing world file, XML or SDF
-// errors, a missing include, a world without models or with none loadable. A model, link or
-// visual that cannot be used is skipped with its reason in report->skipped instead. On error
-// *scene is left unchanged. Not to be called from two threads at once: sdformat's console,
-// which this routes into the error messages while loading, is process-wide.
+// Worlds load as Gazebo loads them: only a file that cannot be parsed (the world's or an included
+// model's: not XML, or against the SDF schema, e.g. <size>1 1</size>) or a world with nothing
+// loadable fails, with an error naming the file and line. What sdformat reports for a world it
+// did build does not fail the load: an <include> whose model:// model is not on the machine goes
+// to report->skipped ("include model://X (file:line): not found in <folders>"); a link with an
+// invalid inertia (a zero moment, a missing izz: only geometry is used), a duplicate name and
+// sdformat's other messages go to report->warnings with file:line. A missing visual mesh falls
+// back to the collision (report->fallbacks) or skips the part; a missing texture (of a mesh file
+// or an SDF <pbr> map) is a warning, textures being never read. On error *scene is left
+// unchanged; *report is filled when the world was parsed (what was skipped, and why). Not to be
+// called from two threads at once: sdformat's console, which this routes into the report and
+// the error messages while loading, is process-wide.
 Status LoadGazeboWorld(const std::string& world_path, const ClassMap& class_map,
                        const WorldLoadOptions& options, Scene* scene, WorldLoadReport* report);
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace asu::sim::world {
@@ -98,12 +99,38 @@ class SceneFlattener {
   std::vector<GroupBuilder> groups_;
 };
 
+// The texture files the scene's materials name that do not exist, as the file names them
+// (relative paths taken from the mesh file's folder; embedded "*N" textures are in the file).
+void FindMissingTextures(const aiScene& scene, const std::string& mesh_path,
+                         std::set<std::string>* missing) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(mesh_path).parent_path();
+  for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
+    const aiMaterial* material = scene.mMaterials[m];
+    for (int type = aiTextureType_NONE + 1; type <= aiTextureType_UNKNOWN; ++type) {
+      const aiTextureType t = static_cast<aiTextureType>(type);
+      for (unsigned i = 0; i < material->GetTextureCount(t); ++i) {
+        aiString path;
+        if (material->GetTexture(t, i, &path) != AI_SUCCESS || path.length == 0) continue;
+        std::string name = path.C_Str();
+        if (name[0] == '*' || scene.GetEmbeddedTexture(path.C_Str()) != nullptr) continue;
+        std::string file = name;
+        if (file.rfind("file://", 0) == 0) file = file.substr(7);
+        const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : dir / file;
+        std::error_code ec;
+        if (!fs::is_regular_file(p, ec)) missing->insert(name);
+      }
+    }
+  }
+}
+
 bool AllFinite(const TriangleMesh& mesh) {
   return std::all_of(mesh.vertices.begin(), mesh.vertices.end(),
                      [](const Eigen::Vector3f& v) { return v.allFinite(); });
 }
 
-Status ReadMesh(const MeshRequest& request, std::vector<MeshGroup>* out) {
+Status ReadMesh(const MeshRequest& request, std::vector<MeshGroup>* out,
+                std::set<std::string>* missing_textures) {
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -114,6 +141,7 @@ Status ReadMesh(const MeshRequest& request, std::vector<MeshGroup>* out) {
   if (scene == nullptr || scene->mRootNode == nullptr) {
     return Status::Error(std::string("unreadable (") + importer.GetErrorString() + ")");
   }
+  FindMissingTextures(*scene, request.path, missing_textures);
   SceneFlattener flattener(*scene, request.submesh);
   flattener.walk(*scene->mRootNode, aiMatrix4x4());
 
@@ -159,7 +187,9 @@ Status MeshCache::load(const MeshRequest& request, const std::vector<MeshGroup>*
   auto it = entries_.find(key.str());
   if (it == entries_.end()) {
     Entry entry;
-    entry.status = ReadMesh(request, &entry.groups);
+    std::set<std::string> missing;
+    entry.status = ReadMesh(request, &entry.groups, &missing);
+    if (!missing.empty()) missing_textures_[request.path].insert(missing.begin(), missing.end());
     ++files_read_;
     it = entries_.emplace(key.str(), std::move(entry)).first;
   }

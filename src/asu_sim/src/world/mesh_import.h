@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,11 @@ class MeshCache {
   // Returns the groups (valid as long as the cache) or why the file could not be used.
   Status load(const MeshRequest& request, const std::vector<MeshGroup>** groups);
   int filesRead() const { return files_read_; }
+  // The texture files that the meshes read so far name but that are not on disk, by mesh file.
+  // Textures are never read (colours come from materials), so this is only for the report.
+  const std::map<std::string, std::set<std::string>>& missingTextures() const {
+    return missing_textures_;
+  }
 
  private:
   struct Entry {
@@ -44,6 +50,7 @@ class MeshCache {
     std::vector<MeshGroup> groups;
   };
   std::map<std::string, Entry> entries_;
+  std::map<std::string, std::set<std::string>> missing_textures_;
   int files_read_ = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <sdf/Collision.hh>
 #include <sdf/Element.hh>
 #include <sdf/Material.hh>
+#include <sdf/Pbr.hh>
 #include <sdf/SemanticPose.hh>
 #include <sdf/Visual.hh>
 
@@ -37,6 +38,26 @@ std::optional<Rgb> MaterialRgb(const sdf::Material* material) {
     return static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(v, 0.0f, 1.0f)));
   };
   return Rgb{{byte(c.R()), byte(c.G()), byte(c.B())}};
+}
+
+// The texture maps of an SDF <pbr> material that are not on disk. Textures are not used (the
+// material's colour is), so a missing one only goes to the report.
+std::vector<std::string> MissingPbrMaps(const sdf::Material* material, const ResourcePaths& paths) {
+  std::vector<std::string> missing;
+  const sdf::Pbr* pbr = material ? material->PbrMaterial() : nullptr;
+  if (pbr == nullptr) return missing;
+  for (sdf::PbrWorkflowType type : {sdf::PbrWorkflowType::METAL, sdf::PbrWorkflowType::SPECULAR}) {
+    const sdf::PbrWorkflow* w = pbr->Workflow(type);
+    if (w == nullptr) continue;
+    for (const std::string& map :
+         {w->AlbedoMap(), w->NormalMap(), w->EnvironmentMap(), w->AmbientOcclusionMap(),
+          w->RoughnessMap(), w->MetalnessMap(), w->EmissiveMap(), w->LightMap(),
+          w->GlossinessMap(), w->SpecularMap()}) {
+      if (map.empty()) continue;
+      if (ResolveMeshUri(paths, map, material->FilePath()).path.empty()) missing.push_back(map);
+    }
+  }
+  return missing;
 }
 
 }  // namespace
@@ -103,6 +124,10 @@ void ModelImporter::importLink(const sdf::Link& link, const Isometry3d& T_map_li
       continue;
     }
     const std::optional<Rgb> rgb = MaterialRgb(visual.Material());
+    for (const std::string& map : MissingPbrMaps(visual.Material(), *context_.paths)) {
+      report_->warnings.push_back(visual_scope + ": texture " + map +
+                                  " missing (textures are not used; geometry loaded)");
+    }
     const GeometryResult r =
         AppendGeometryParts(*visual.Geom(), T_map_link * ToIsometry(pose), rgb, context_, &parts_);
     if (!r.note.empty()) report_->warnings.push_back(visual_scope + ": " + r.note);

@@ -3,6 +3,7 @@
 #include <sdf/Console.hh>
 #include <sdf/Element.hh>
 #include <sdf/Error.hh>
+#include <sdf/Link.hh>
 #include <sdf/Model.hh>
 #include <sdf/ParserConfig.hh>
 #include <sdf/Root.hh>
@@ -88,6 +89,8 @@ std::string FormatSdfErrors(const std::string& world_path, const sdf::Errors& er
   std::string out =
       Location(world_path, first.FilePath(), first.LineNumber()) + ": " + first.Message();
   for (const std::string& message : console) {
+    // sdformat's global find callback is never used here (ParserConfig's is): not the cause.
+    if (message.find("the callback is empty") != std::string::npos) continue;
     if (message.rfind("Error", 0) == 0) {
       out += " (" + MessageBody(message) + ")";
       break;
@@ -125,6 +128,136 @@ std::size_t CountTriangles(const std::vector<Part>& parts) {
   std::size_t n = 0;
   for (const Part& p : parts) n += p.mesh ? p.mesh->triangles.size() : 0;
   return n;
+}
+
+// "file:line" of a DOM element (the file it came from: an included model's own), else the world.
+std::string ElementLocation(const std::string& world_path, const sdf::ElementConstPtr& e) {
+  if (!e) return world_path;
+  return Location(e->FilePath().empty() ? world_path : e->FilePath(), std::nullopt,
+                  e->LineNumber());
+}
+
+// The moments of an <inertia> that the file does not give (sdformat then uses its defaults).
+std::string MomentsNotGiven(const sdf::ElementConstPtr& inertial) {
+  const sdf::ElementConstPtr inertia = inertial ? inertial->FindElement("inertia") : nullptr;
+  std::string missing;
+  for (const char* moment : {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"}) {
+    const sdf::ElementConstPtr m = inertia ? inertia->FindElement(moment) : nullptr;
+    if (m && m->GetExplicitlySetInFile()) continue;
+    missing += (missing.empty() ? "" : " ") + std::string(moment);
+  }
+  return missing;
+}
+
+// One report line per link whose inertia sdformat rejects (it says only "A link named X has
+// invalid inertia"), found in the DOM with its file and line. The link still loads: only its
+// visuals (and collisions) are used, its mass and inertia never.
+void ReportInvalidInertia(const std::string& world_path, const sdf::Model& model,
+                          const std::string& scope, std::vector<std::string>* lines) {
+  for (uint64_t i = 0; i < model.LinkCount(); ++i) {
+    const sdf::Link& link = *model.LinkByIndex(i);
+    const ignition::math::MassMatrix3d& m = link.Inertial().MassMatrix();
+    if (m.IsValid()) continue;
+    const sdf::ElementConstPtr element = link.Element();
+    const sdf::ElementConstPtr inertial = element ? element->FindElement("inertial") : nullptr;
+    std::ostringstream line;
+    line << ElementLocation(world_path, inertial ? inertial : element) << ": " << scope << "/"
+         << link.Name() << ": invalid inertia (mass " << m.Mass() << ", moments "
+         << m.DiagonalMoments() << ")";
+    const std::string missing = MomentsNotGiven(inertial);
+    if (!missing.empty()) line << ", not given: " << missing;
+    line << "; ignored, only the geometry is used";
+    lines->push_back(line.str());
+  }
+  for (uint64_t i = 0; i < model.ModelCount(); ++i) {
+    const sdf::Model& nested = *model.ModelByIndex(i);
+    ReportInvalidInertia(world_path, nested, scope + "/" + nested.Name(), lines);
+  }
+}
+
+// Models (at any depth) that hold neither a link nor a model, which sdformat reports only as
+// "A model must have at least one link", e.g. an outer model whose one include was not found.
+void ReportModelsWithoutLinks(const std::string& world_path, const sdf::Model& model,
+                              const std::string& scope, std::vector<std::string>* lines) {
+  if (model.LinkCount() == 0 && model.ModelCount() == 0) {
+    lines->push_back(ElementLocation(world_path, model.Element()) + ": " + scope +
+                     ": a model without links or models (sdformat: A model must have at least "
+                     "one link)");
+  }
+  for (uint64_t i = 0; i < model.ModelCount(); ++i) {
+    const sdf::Model& nested = *model.ModelByIndex(i);
+    ReportModelsWithoutLinks(world_path, nested, scope + "/" + nested.Name(), lines);
+  }
+}
+
+// Why a model:// include was not found: the folders that were searched.
+std::string NotFoundIn(const std::vector<std::string>& dirs) {
+  if (dirs.empty()) {
+    return "not found (no model folder: neither the world's ../models nor $GAZEBO_MODEL_PATH "
+           "exists)";
+  }
+  std::string out = "not found in ";
+  for (std::size_t i = 0; i < dirs.size(); ++i) out += (i ? ", " : "") + dirs[i];
+  return out;
+}
+
+// Sorts sdformat's errors for a world it did build. The file parsed, so none is fatal: a model
+// it could not find becomes a skipped include, the rest warnings naming file:line.
+void ReportNonFatalSdfErrors(const std::string& world_path, const sdf::Errors& errors,
+                             const sdf::World& world, const world::ResourcePaths& paths,
+                             WorldLoadReport* report) {
+  static const std::regex kUri("uri\\[([^\\]]*)\\]");
+  std::vector<std::string> inertia_messages, linkless_messages;
+  for (const sdf::Error& e : errors) {
+    const std::string where = Location(world_path, e.FilePath(), e.LineNumber());
+    switch (e.Code()) {
+      case sdf::ErrorCode::LINK_INERTIA_INVALID:
+        inertia_messages.push_back(where + ": " + e.Message());
+        break;
+      case sdf::ErrorCode::MODEL_WITHOUT_LINK:
+        linkless_messages.push_back("sdformat: " + where + ": " + e.Message());
+        break;
+      case sdf::ErrorCode::URI_LOOKUP: {
+        // "Unable to find uri[model://X]" (no such model folder) or "Unable to resolve
+        // uri[model://X] to model path [...] since it does not contain a model.config file."
+        std::smatch m;
+        const std::string& message = e.Message();
+        const std::string uri = std::regex_search(message, m, kUri) ? m[1].str() : "?";
+        const std::string why = message.rfind("Unable to find uri", 0) == 0
+                                    ? NotFoundIn(paths.model_dirs)
+                                    : message;
+        report->skipped.push_back("include " + uri + " (" + where + "): " + why);
+        break;
+      }
+      default:
+        // World::Load's summary of the errors above; it names nothing.
+        if (e.Code() == sdf::ErrorCode::ELEMENT_INVALID && !e.FilePath() && !e.LineNumber() &&
+            e.Message() == "Failed to load a world.") {
+          break;
+        }
+        report->warnings.push_back("sdformat: " + where + ": " + e.Message());
+    }
+  }
+  // sdformat names neither the file nor the line of these two: the DOM does.
+  std::vector<std::string> inertia, linkless;
+  for (uint64_t i = 0; i < world.ModelCount(); ++i) {
+    const sdf::Model& model = *world.ModelByIndex(i);
+    if (!inertia_messages.empty()) ReportInvalidInertia(world_path, model, model.Name(), &inertia);
+    if (!linkless_messages.empty()) {
+      ReportModelsWithoutLinks(world_path, model, model.Name(), &linkless);
+    }
+  }
+  for (const std::vector<std::string>* lines :
+       {inertia.empty() ? &inertia_messages : &inertia,
+        linkless.empty() ? &linkless_messages : &linkless}) {
+    report->warnings.insert(report->warnings.end(), lines->begin(), lines->end());
+  }
+  // sdformat repeats some errors (once per pass over the model); one line each is enough.
+  std::vector<std::string> unique;
+  for (const std::string& w : report->warnings) {
+    if (std::find(unique.begin(), unique.end(), w) == unique.end()) unique.push_back(w);
+  }
+  report->warnings = std::move(unique);
 }
 
 }  // namespace
@@ -166,15 +299,29 @@ Status LoadGazeboWorld(const std::string& world_path, const ClassMap& class_map,
   } catch (const std::exception& e) {
     return Status::Error(world_path + ": sdformat failed: " + e.what());
   }
-  if (!errors.empty()) return Status::Error(FormatSdfErrors(world_path, errors, console));
+  // Fatal is only what leaves sdformat without a world: a file (the world's or an included
+  // model's) that is not XML or breaks the SDF schema. Whatever it reports for a world it did
+  // build (invalid inertia, an include it cannot find, a duplicate name, ...) Gazebo loads past,
+  // and so does this: those become skipped entries and warnings.
   const sdf::World* world = root.WorldByIndex(0);
-  if (world == nullptr) return Status::Error(world_path + ": no <world> in the file");
-  if (world->ModelCount() == 0) {
-    return Status::Error(world_path + ": world '" + world->Name() + "' has no models");
+  if (world == nullptr) {
+    if (!errors.empty()) return Status::Error(FormatSdfErrors(world_path, errors, console));
+    return Status::Error(world_path + ": no <world> in the file");
   }
 
   WorldLoadReport out;
   for (const std::string& message : console) out.warnings.push_back("sdformat: " + message);
+  ReportNonFatalSdfErrors(world_path, errors, *world, paths, &out);
+  if (world->ModelCount() == 0) {
+    std::string why;
+    if (!out.skipped.empty()) {
+      why = " (skipped: " + out.skipped.front();
+      if (out.skipped.size() > 1) why += "; " + std::to_string(out.skipped.size() - 1) + " more";
+      why += ")";
+    }
+    *report = std::move(out);
+    return Status::Error(world_path + ": world '" + world->Name() + "' has no models" + why);
+  }
   Scene loaded;
   loaded.name = world->Name();
   loaded.source = world_path;
@@ -232,6 +379,16 @@ Status LoadGazeboWorld(const std::string& world_path, const ClassMap& class_map,
   }
   out.models_loaded = static_cast<int>(loaded.objects.size());
   out.mesh_files_read = meshes.filesRead();
+  for (const auto& [file, textures] : meshes.missingTextures()) {
+    std::string names;
+    std::size_t listed = 0;
+    for (const std::string& t : textures) {
+      if (listed++ < 3) names += (names.empty() ? "" : ", ") + t;
+    }
+    if (textures.size() > 3) names += " and " + std::to_string(textures.size() - 3) + " more";
+    out.warnings.push_back("mesh " + file + ": texture file" + (textures.size() > 1 ? "s" : "") +
+                           " missing: " + names + " (textures are not used; geometry loaded)");
+  }
   if (loaded.objects.empty()) {
     const std::string why = out.skipped.empty() ? "" : " (first: " + out.skipped.front() + ")";
     *report = std::move(out);

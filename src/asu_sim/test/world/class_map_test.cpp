@@ -173,5 +173,73 @@ TEST(ShippedClassMapTest, ClassifiesBookstoreAndGenericNames) {
   }
 }
 
+// Common furniture names as Gazebo worlds spell them (snake_case, CamelCase, vendor prefixes),
+// including the compounds whose order matters, and the 26 PAL model folders with the classes
+// their SOURCE.md (../shared/models/pal_furniture) lists.
+TEST(ShippedClassMapTest, ClassifiesCommonFurnitureNames) {
+  ClassMap map;
+  const Status s = ClassMap::Load(ASU_SIM_CONFIG_DIR "/class_map.yaml", &map);
+  ASSERT_TRUE(s.ok()) << s.message();
+  using C = SemanticClass;
+  const std::vector<std::pair<std::string, SemanticClass>> expected = {
+      // PAL furniture, all 26.
+      {"arm_chair", C::kSofa}, {"goetz_sofa", C::kSofa}, {"sofa", C::kSofa},
+      {"dining_chair", C::kChair}, {"kitchen_chair", C::kChair},
+      {"ikea_ektorp_chair", C::kChair}, {"ikea_folke_chair", C::kChair},
+      {"ikea_harry_chair", C::kChair}, {"ikea_stefan_chair", C::kChair},
+      {"ikea_urban_chair", C::kChair}, {"bench", C::kChair},
+      {"kitchen_table", C::kTable}, {"macrolink_small_table", C::kTable},
+      {"macrolink_table", C::kTable}, {"reemc_table", C::kTable}, {"reviews_table", C::kTable},
+      {"table_0m8", C::kTable}, {"table_1m", C::kTable},
+      {"closet", C::kCabinet}, {"wardrobe", C::kCabinet}, {"sideboard", C::kCabinet},
+      {"reemc_cabinet", C::kCabinet}, {"reemc_bookshelf", C::kBookshelf},
+      {"floor_lamp", C::kLamp}, {"lamp", C::kLamp}, {"tv", C::kTelevision},
+      // Seating: upholstered arm chairs are sofas, whatever the separator.
+      {"Armchair_01", C::kSofa}, {"aws_robomaker_residential_Armchair_01", C::kSofa},
+      {"arm-chair", C::kSofa}, {"arm chair", C::kSofa}, {"recliner", C::kSofa},
+      {"SofaC_01", C::kSofa}, {"loveseat_2", C::kSofa}, {"sofa_bed", C::kSofa},
+      {"bar_stool", C::kChair}, {"garden_bench", C::kChair}, {"office_chair", C::kChair},
+      {"ChairA_01", C::kChair}, {"workbench", C::kTable},
+      // Tables and desks.
+      {"coffee_table", C::kTable}, {"CoffeeTable_01", C::kTable}, {"side_table", C::kTable},
+      {"end_table", C::kTable}, {"dining_table_6", C::kTable}, {"desk_2", C::kDesk},
+      {"computer_desk", C::kDesk}, {"bedside_table", C::kNightStand},
+      {"NightStand_01", C::kNightStand}, {"nightstand", C::kNightStand},
+      // Storage.
+      {"refrigerator", C::kCabinet}, {"Refrigerator_01", C::kCabinet}, {"fridge", C::kCabinet},
+      {"wardrobe_2", C::kCabinet}, {"Wardrobe_01", C::kCabinet}, {"closet_door", C::kCabinet},
+      {"dresser", C::kCabinet}, {"chest_of_drawers", C::kCabinet},
+      {"KitchenCabinet_01", C::kCabinet}, {"TVCabinet_01", C::kCabinet},
+      {"tv_stand", C::kCabinet}, {"kitchen_counter", C::kCabinet},
+      {"CookingBench_01", C::kCabinet},
+      {"shelf", C::kBookshelf}, {"Shelf_01", C::kBookshelf}, {"wall_shelves", C::kBookshelf},
+      {"shoe_rack", C::kBookshelf}, {"ShoeRack_01", C::kBookshelf}, {"bookcase", C::kBookshelf},
+      {"coat_rack", C::kOtherFurniture}, {"wall_rack", C::kOtherFurniture},
+      // Lamps: the lamp wins over the furniture it stands on.
+      {"desk_lamp", C::kLamp}, {"DeskLamp_01", C::kLamp}, {"table_lamp", C::kLamp},
+      {"ceiling_light", C::kLamp}, {"LightB_01", C::kLamp}, {"chandelier", C::kLamp},
+      // Plants, screens.
+      {"potted_plant", C::kPlant}, {"flower_pot", C::kPlant}, {"ficus_tree", C::kPlant},
+      {"flowerbed", C::kPlant}, {"TV_01", C::kTelevision}, {"computer_monitor", C::kTelevision},
+      {"flat_screen", C::kTelevision},
+      // Floor coverings and window dressing.
+      {"carpet", C::kFloor}, {"Carpet_01", C::kFloor}, {"living_room_rug", C::kFloor},
+      {"doormat", C::kFloor}, {"curtain", C::kWall}, {"Curtain_01", C::kWall},
+      {"window_blinds", C::kWall}, {"window", C::kWall},
+      // Structure, and "bed" last so that bedroom structure stays structure.
+      {"FoldingDoor_01", C::kDoor}, {"front_door", C::kDoor}, {"RoomWall_01", C::kWall},
+      {"bedroom_wall", C::kWall}, {"bedroom_door", C::kDoor}, {"bedroom_floor", C::kFloor},
+      {"bedroom_lamp", C::kLamp}, {"Bed_01", C::kBed}, {"double_bed", C::kBed},
+      {"bunkbed", C::kBed}, {"ground_plane", C::kFloor},
+      // Nothing matches: the default.
+      {"trash_can", C::kOtherFurniture}, {"Dumbbell_01", C::kOtherFurniture},
+  };
+  for (const auto& [name, cls] : expected) {
+    ClassId id = 0;
+    ASSERT_TRUE(map.classify(name, &id)) << name;
+    EXPECT_STREQ(ClassName(id), ClassName(ToId(cls))) << name;
+  }
+}
+
 }  // namespace
 }  // namespace asu::sim

@@ -246,10 +246,12 @@ TEST_F(WorldFallbackTest, MissingIncludeNamesTheInclude) {
   write("worlds/inc.world",
         "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\">\n  <world name=\"w\">\n"
         "    <include><uri>model://no_such_model</uri></include>\n  </world>\n</sdf>\n");
+  // The include alone is skipped (world_faults_test.cpp); with nothing else the world fails.
   const Status s = load("worlds/inc.world");
   ASSERT_FALSE(s.ok());
   EXPECT_TRUE(Contains(s.message(), "inc.world:4")) << s.message();
-  EXPECT_TRUE(Contains(s.message(), "no_such_model")) << s.message();
+  EXPECT_TRUE(Contains(s.message(), "include model://no_such_model")) << s.message();
+  EXPECT_TRUE(Contains(s.message(), "has no models")) << s.message();
 }
 
 TEST_F(WorldFallbackTest, WorldWithoutModelsIsAnError) {

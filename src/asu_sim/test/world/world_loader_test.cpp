@@ -307,8 +307,22 @@ TEST_F(WorldLoaderTest, ModelPathsOptionOverridesTheDefault) {
   WorldLoadReport report;
   Status s =
       LoadGazeboWorld(root_ + "/worlds/test.world", map_, WorldLoadOptions(), &scene, &report);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("test.world:"), std::string::npos) << s.message();
+  // Without its models the world still loads what it defines inline; every include is skipped,
+  // and Sofa_3, which held only an include, has nothing left.
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(report.models_loaded, 4);
+  ASSERT_EQ(report.skipped.size(), 4u);
+  EXPECT_NE(report.skipped[0].find("include model://wedge (" + root_ + "/worlds/test.world:"),
+            std::string::npos)
+      << report.skipped[0];
+  EXPECT_NE(report.skipped[0].find("not found"), std::string::npos) << report.skipped[0];
+  EXPECT_NE(report.skipped[2].find("include model://plant_pot"), std::string::npos);
+  EXPECT_EQ(report.skipped[3], "Sofa_3: no loadable geometry");
+  bool linkless = false;
+  for (const std::string& w : report.warnings) {
+    linkless = linkless || w.find("Sofa_3: a model without links") != std::string::npos;
+  }
+  EXPECT_TRUE(linkless);
   WorldLoadOptions options;
   options.model_paths = {root_ + "/elsewhere"};
   s = LoadGazeboWorld(root_ + "/worlds/test.world", map_, options, &scene, &report);
