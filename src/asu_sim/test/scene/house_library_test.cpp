@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <set>
@@ -119,6 +120,97 @@ TEST(HouseLibrary, LibraryPiecesReplaceTheirClassAndStayReachable) {
     EXPECT_LE(SceneTriangles(s).size(), 20000u);
   }
   EXPECT_EQ(used.size(), 4u);
+}
+
+// The convex hull, seen from above, of every triangle corner of the object.
+std::vector<Eigen::Vector2d> Hull(const SceneObject& o) {
+  std::vector<WorldTriangle> tris;
+  for (const Part& p : o.parts) AppendWorldTriangles(p, o.class_id, 0, 16, &tris);
+  std::vector<Eigen::Vector2d> pts;
+  for (const WorldTriangle& t : tris) {
+    for (const Eigen::Vector3f& v : t.v) pts.push_back(v.head<2>().cast<double>());
+  }
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> hull;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = hull.size();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector2d& p = pass == 0 ? pts[i] : pts[pts.size() - 1 - i];
+      while (hull.size() >= start + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0) {
+        hull.pop_back();
+      }
+      hull.push_back(p);
+    }
+    hull.pop_back();
+  }
+  return hull;
+}
+
+// The largest gap between two convex polygons along the edge normals of either (< 0: overlap).
+double Separation(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  double best = -1e9;
+  for (const auto* poly : {&a, &b}) {
+    for (std::size_t i = 0; i < poly->size(); ++i) {
+      const Eigen::Vector2d e = (*poly)[(i + 1) % poly->size()] - (*poly)[i];
+      const Eigen::Vector2d n = Eigen::Vector2d(e.y(), -e.x()).normalized();
+      double amin = 1e9, amax = -1e9, bmin = 1e9, bmax = -1e9;
+      for (const Eigen::Vector2d& p : a) {
+        amin = std::min(amin, n.dot(p));
+        amax = std::max(amax, n.dot(p));
+      }
+      for (const Eigen::Vector2d& p : b) {
+        bmin = std::min(bmin, n.dot(p));
+        bmax = std::max(bmax, n.dot(p));
+      }
+      best = std::max(best, std::max(bmin - amax, amin - bmax));
+    }
+  }
+  return best;
+}
+
+TEST(HouseLibrary, LibraryPiecesNeitherOverlapNorLeaveTheirRoom) {
+  HouseConfig config;
+  config.model_library = BoxLibrary();
+  config.library_fraction = 1.0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Scene s = Generate(config, seed);
+    std::vector<const SceneObject*> pieces;
+    std::vector<std::vector<Eigen::Vector2d>> hulls;
+    for (const SceneObject& o : s.objects) {
+      if (o.class_id <= ToId(SemanticClass::kCeiling)) continue;  // walls, floors, ceilings
+      pieces.push_back(&o);
+      hulls.push_back(Hull(o));
+    }
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      if (pieces[i]->name.find('/') == std::string::npos) continue;
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (const Eigen::Vector2d& p : hulls[i]) mean += p / hulls[i].size();
+      int inside = 0;
+      for (const Room& r : s.rooms) {
+        if ((mean.array() < r.min_m.array()).any() || (mean.array() > r.max_m.array()).any()) {
+          continue;
+        }
+        ++inside;
+        for (const Eigen::Vector2d& p : hulls[i]) {
+          EXPECT_TRUE((p.array() >= r.min_m.array() - 1e-6).all() &&
+                      (p.array() <= r.max_m.array() + 1e-6).all())
+              << pieces[i]->name << " leaves " << r.name;
+        }
+      }
+      EXPECT_EQ(inside, 1) << pieces[i]->name;
+      for (std::size_t j = 0; j < pieces.size(); ++j) {
+        if (j == i) continue;
+        EXPECT_GT(Separation(hulls[i], hulls[j]), 1e-6)
+            << pieces[i]->name << " overlaps " << pieces[j]->name;
+      }
+    }
+  }
 }
 
 TEST(HouseLibrary, ValidateRejectsAFractionOutsideZeroToOne) {
