@@ -158,13 +158,13 @@ FurnitureModel VariedOfficeChair(Rng* rng) {
   const double turn = Uniform(rng, 0.0, M_PI);
   for (int i = 0; i < spokes && spokes == 2; ++i) {
     const double a = turn + 0.5 * M_PI * i;
-    m.parts.push_back(RotatedBoxPart({0, 0, 0.03}, {1.9 * base_r * 0.7, 0.05, 0.04}, a, dark));
+    m.parts.push_back(RotatedBoxPart({0, 0, 0.02}, {1.9 * base_r * 0.7, 0.05, 0.04}, a, dark));
   }
   for (int i = 0; i < spokes && spokes > 2; ++i) {
     const double a = turn + 2.0 * M_PI * i / spokes;
     const double r = 0.5 * base_r;
     // Spokes end inside the square footprint whatever their direction.
-    m.parts.push_back(RotatedBoxPart({r * std::cos(a) * 0.95, r * std::sin(a) * 0.95, 0.03},
+    m.parts.push_back(RotatedBoxPart({r * std::cos(a) * 0.95, r * std::sin(a) * 0.95, 0.02},
                                      {base_r * 0.95, 0.045, 0.04}, a, dark));
   }
   m.parts.push_back(CylinderPart({0, 0, 0.5 * (seat_z - seat_t) + 0.025}, 0.025,
