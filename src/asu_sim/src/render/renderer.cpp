@@ -154,6 +154,8 @@ struct Renderer::Impl {
   // Per textured part, this frame: the part frame from the optical frame.
   std::vector<Eigen::Matrix3f> R_part_optical;
   std::vector<Eigen::Vector3f> t_part_optical;
+  // The pixel rays (x / z, y / z in the optical frame) of each image column and row.
+  std::vector<float> ray_x, ray_y;
   std::vector<float> inv_depth;
   std::vector<std::uint32_t> tri_index;
   HalfSpace frustum_optical[5];
@@ -218,6 +220,12 @@ void Renderer::Impl::build(const Scene& scene) {
   intensity.assign(num_triangles + 1, 0.0f);
   R_part_optical.resize(textures.size());
   t_part_optical.resize(textures.size());
+  for (int u = 0; u < config.camera.width_px; ++u) {
+    ray_x.push_back(static_cast<float>((u - config.camera.cx_px) / config.camera.fx_px));
+  }
+  for (int v = 0; v < config.camera.height_px; ++v) {
+    ray_y.push_back(static_cast<float>((v - config.camera.cy_px) / config.camera.fy_px));
+  }
 
   // The image borders (pixel centres from -0.5 to size - 0.5) and the near plane, in the optical
   // frame, as half-spaces through the camera centre.
@@ -394,21 +402,27 @@ void Renderer::Impl::resolve(const Isometry3d& T_map_optical, RenderedFrame* fra
   std::uint8_t* __restrict rgb = frame->rgb.data();
   const std::uint32_t* __restrict tex = texture_ref.data();
   const int width = frame->width_px;
-  for (std::size_t i = 0; i < num_pixels; ++i) {
-    const std::uint32_t t = tri[i];
-    const std::uint32_t l = label[t];
-    const std::uint32_t ref = tex[t];
-    const std::uint32_t c =
-        ref == 0 ? color[t]
-                 : ri::TexturedRgb(textures[(ref >> 2) - 1], R_part_optical[(ref >> 2) - 1],
-                                   t_part_optical[(ref >> 2) - 1], static_cast<int>(ref & 3u),
-                                   base_rgb[t], intensity[t], config.camera, 1.0f / w[i],
-                                   static_cast<int>(i % width), static_cast<int>(i / width));
-    class_id[i] = static_cast<std::uint16_t>(l);
-    instance_id[i] = static_cast<std::uint16_t>(l >> 16);
-    rgb[3 * i] = static_cast<std::uint8_t>(c);
-    rgb[3 * i + 1] = static_cast<std::uint8_t>(c >> 8);
-    rgb[3 * i + 2] = static_cast<std::uint8_t>(c >> 16);
+  const int height = frame->height_px;
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      const std::uint32_t t = tri[i];
+      const std::uint32_t l = label[t];
+      const std::uint32_t ref = tex[t];
+      std::uint32_t c = color[t];
+      if (ref != 0) {
+        const std::size_t k = (ref >> 2) - 1;
+        const Eigen::Vector3f p_optical(ray_x[u], ray_y[v], 1.0f);
+        c = ri::TexturedRgb(textures[k], R_part_optical[k], t_part_optical[k],
+                            static_cast<int>(ref & 3u), base_rgb[t], intensity[t],
+                            p_optical / w[i]);
+      }
+      class_id[i] = static_cast<std::uint16_t>(l);
+      instance_id[i] = static_cast<std::uint16_t>(l >> 16);
+      rgb[3 * i] = static_cast<std::uint8_t>(c);
+      rgb[3 * i + 1] = static_cast<std::uint8_t>(c >> 8);
+      rgb[3 * i + 2] = static_cast<std::uint8_t>(c >> 16);
+    }
   }
 }
 

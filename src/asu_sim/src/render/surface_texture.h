@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include "asu_core/pinhole_camera.h"
 #include "asu_sim/scene.h"
 
 namespace asu::sim::render_internal {
@@ -37,17 +36,23 @@ inline float CellNoise(int a, int b, int c) {
   return static_cast<float>(h & 0xffffu) * (1.0f / 65536.0f);
 }
 
+// floor() without a library call (the x86-64 baseline has no rounding instruction).
+inline int FloorToInt(float x) {
+  const int i = static_cast<int>(x);
+  return i - (x < static_cast<float>(i));
+}
+
 // How much of rgb2 the pattern puts at the part-frame point p on a face across face_axis.
 inline float PatternMix(const Texture& tex, float inv_scale, const Eigen::Vector3f& p,
                         int face_axis) {
   const int a = face_axis == 0 ? 1 : 0;
   const int b = face_axis == 2 ? 1 : 2;
-  const int ca = static_cast<int>(std::floor(p[a] * inv_scale));
-  const int cb = static_cast<int>(std::floor(p[b] * inv_scale));
+  const int ca = FloorToInt(p[a] * inv_scale);
+  const int cb = FloorToInt(p[b] * inv_scale);
   switch (tex.pattern) {
     case TexturePattern::kStripes:
       if (tex.axis == face_axis) return 0.0f;
-      return static_cast<float>(static_cast<int>(std::floor(p[tex.axis] * inv_scale)) & 1);
+      return static_cast<float>(FloorToInt(p[tex.axis] * inv_scale) & 1);
     case TexturePattern::kChecker:
       return static_cast<float>((ca + cb) & 1);
     case TexturePattern::kNoise:
@@ -57,14 +62,11 @@ inline float PatternMix(const Texture& tex, float inv_scale, const Eigen::Vector
   }
 }
 
-// The colour (R | G << 8 | B << 16) of pixel (u, v) at depth z_m on a face across face_axis of
-// the textured part rec, with the flat-shading factor of its triangle.
+// The colour (R | G << 8 | B << 16) at the optical-frame surface point p_optical on a face
+// across face_axis of the textured part rec, with the flat-shading factor of its triangle.
 inline std::uint32_t TexturedRgb(const TextureRecord& rec, const Eigen::Matrix3f& R_part_optical,
                                  const Eigen::Vector3f& t_part_optical, int face_axis,
-                                 const Rgb& base, float shade, const PinholeCamera& cam, float z_m,
-                                 int u, int v) {
-  const Eigen::Vector3f p_optical(z_m * static_cast<float>((u - cam.cx_px) / cam.fx_px),
-                                  z_m * static_cast<float>((v - cam.cy_px) / cam.fy_px), z_m);
+                                 const Rgb& base, float shade, const Eigen::Vector3f& p_optical) {
   const Eigen::Vector3f p_part = R_part_optical * p_optical + t_part_optical;
   const float mix = PatternMix(rec.texture, rec.inv_scale, p_part, face_axis);
   std::uint32_t packed = 0;
