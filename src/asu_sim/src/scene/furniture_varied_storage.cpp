@@ -101,7 +101,7 @@ FurnitureModel VariedBookshelf(Rng* rng) {
     m.parts.push_back(BoxPart({0, -0.5 * d + 0.5 * back_t, 0.5 * h}, {inner_w, back_t, h}, wood));
   }
   const double pitch = (h - board_t) / shelves;
-  const double fill = Uniform(rng, 0.3, 0.95);  // how full this shelf is kept
+  const double fill = Uniform(rng, 0.6, 1.0);  // how full of books this shelf is kept
   for (int i = 0; i <= shelves; ++i) {
     const double z = 0.5 * board_t + i * pitch;
     m.parts.push_back(BoxPart({0, 0.5 * back_t, z}, {inner_w, d - back_t, board_t}, wood));
@@ -112,17 +112,17 @@ FurnitureModel VariedBookshelf(Rng* rng) {
                  free_h - 0.02, 1, rng, &m.parts);
       continue;
     }
-    double x = -0.5 * inner_w + Uniform(rng, 0.0, 0.1);
-    const int runs = UniformInt(rng, 1, 2);  // runs of books of one height
+    double x = -0.5 * inner_w + Uniform(rng, 0.0, 0.06);
+    const int runs = UniformInt(rng, 1, 3);  // runs of books of one height
     for (int r = 0; r < runs; ++r) {
-      const double run_w = Uniform(rng, 0.15, 0.5) * inner_w;
+      const double run_w = Uniform(rng, 0.2, 0.6) * inner_w;
       if (x + run_w > 0.5 * inner_w - 0.01) break;
       const double bh = Uniform(rng, 0.55, 0.92) * free_h;
       const double bd = Uniform(rng, 0.6, 0.95) * (d - back_t);
       m.parts.push_back(BoxPart({x + 0.5 * run_w, -0.5 * d + back_t + 0.5 * bd,
                                  z + 0.5 * board_t + 0.5 * bh},
                                 {run_w, bd, bh}, WideColour(rng)));
-      x += run_w + Uniform(rng, 0.02, 0.2);
+      x += run_w + Uniform(rng, 0.0, 0.12);
     }
   }
   return m;

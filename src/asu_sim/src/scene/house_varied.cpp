@@ -196,7 +196,9 @@ void AddTextures(std::vector<SceneObject>* objects, Rng* rng) {
     const bool contrast = Chance(rng, 0.3);
     const Rgb second = WideColour(rng);
     const double shade = Chance(rng, 0.5) ? Uniform(rng, 0.55, 0.85) : Uniform(rng, 1.15, 1.5);
+    const Rgb main = o.parts.front().rgb;
     for (Part& p : o.parts) {
+      if (p.rgb != main) continue;  // the main material only: not window panes, handles, books
       p.texture = tex;
       if (tex.axis < 0) {  // along the longer horizontal side of the part
         p.texture.axis = std::abs(p.size_m.x()) >= std::abs(p.size_m.y()) ? 0 : 1;

@@ -24,8 +24,8 @@ void AddSurfaceClutter(const std::vector<SceneObject>& structure, Furnishing* fu
                        Rng* rng);
 
 // Procedural textures (wood-like stripes, tiles, speckle) on some walls, floors, ceilings, doors
-// and furniture; every part of an object gets the same pattern, its second colour a shade of the
-// part's own colour or a contrasting one.
+// and furniture; the parts of an object's main material (the colour of its first part) get the
+// same pattern, its second colour a shade of that colour or a contrasting one.
 void AddTextures(std::vector<SceneObject>* objects, Rng* rng);
 
 }  // namespace asu::sim::house
