@@ -39,6 +39,8 @@ install(TARGETS asu_recordings asu_recordings_ros asu_rgbd_player asu_save_label
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/recording_report.py
+                      DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # The shared data folder (../shared from the repository root), found through the real path

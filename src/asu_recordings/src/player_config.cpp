@@ -1,5 +1,6 @@
 #include "asu_recordings/player_config.h"
 
+#include <iomanip>
 #include <sstream>
 
 namespace asu::recordings {
@@ -83,6 +84,31 @@ std::string PlaybackCounts::summary() const {
   ss << published << " of " << total << " frames published";
   if (without_pose > 0) ss << ", " << without_pose << " skipped without a pose";
   if (unreadable > 0) ss << ", " << unreadable << " skipped unreadable (last: " << last_error << ")";
+  return ss.str();
+}
+
+std::string PreparedRecordingJson(const PreparedRecording& p) {
+  auto quoted = [](const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+      if (c == '"' || c == '\\') q += '\\';
+      q += c;
+    }
+    return q + "\"";
+  };
+  const Eigen::Quaterniond q(p.T_map_world.linear());
+  const Vector3d t = p.T_map_world.translation();
+  std::ostringstream ss;
+  ss << std::setprecision(10) << "{\n  \"format\": " << quoted(FormatName(p.reader->format()))
+     << ",\n  \"recording\": " << quoted(p.reader->describe()) << ",\n  \"first_frame\": " << p.first
+     << ",\n  \"end_frame\": " << p.end << ",\n  \"camera\": {\"width_px\": " << p.camera.width_px
+     << ", \"height_px\": " << p.camera.height_px << ", \"fx_px\": " << p.camera.fx_px
+     << ", \"fy_px\": " << p.camera.fy_px << ", \"cx_px\": " << p.camera.cx_px
+     << ", \"cy_px\": " << p.camera.cy_px << "},\n  \"map_source\": " << quoted(p.map_source)
+     << ",\n  \"floor_found\": " << (p.floor.found ? "true" : "false")
+     << ",\n  \"floor_message\": " << quoted(p.floor.message) << ",\n  \"T_map_world\": [" << t.x()
+     << ", " << t.y() << ", " << t.z() << ", " << q.x() << ", " << q.y() << ", " << q.z() << ", "
+     << q.w() << "]\n}\n";
   return ss.str();
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "asu_recordings/sequence_writer.h"
 #include "synthetic_views.h"
 #include "test_dir.h"
@@ -42,6 +45,11 @@ TEST(PrepareRecording, FitsTheFloorAndAutoDetects) {
   EXPECT_EQ(rec.map_source, "floor fit");
   EXPECT_NEAR((rec.T_map_world * Vector3d(3.0, -0.5, 2.0)).z(), 0.0, 1e-3);
   EXPECT_NEAR((rec.T_map_world * Vector3d(0.0, 0.8, 0.0)).z(), 1.3, 1e-3);
+  const std::string json = PreparedRecordingJson(rec);
+  EXPECT_NE(json.find("\"format\": \"tum\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"floor_found\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"T_map_world\": ["), std::string::npos) << json;
+  EXPECT_NE(json.find("\"fx_px\": 525"), std::string::npos) << json;
 }
 
 TEST(PrepareRecording, TransformParameterWinsOverTheFit) {
@@ -128,6 +136,53 @@ TEST(CameraPreset, LayoutDefaults) {
   ASSERT_TRUE(CameraPreset("tum_fr1", RecordingFormat::kTum, &c));
   EXPECT_DOUBLE_EQ(c.cy_px, 255.3);
   EXPECT_FALSE(CameraPreset("nope", RecordingFormat::kTum, &c));
+}
+
+}  // namespace
+}  // namespace asu::recordings
+
+namespace asu::recordings {
+namespace {
+
+// The real TUM frame as a one-frame TUM recording (the camera at the world origin): the floor of
+// the office is found below the desk, the camera a plausible hand-held height above it.
+TEST(RealTumFrame, FloorFoundUnderTheDesk) {
+  const std::string samples = ASU_RGBD_SAMPLES_DIR;
+  if (!std::filesystem::exists(samples + "/TUM_depth.png")) {
+    GTEST_SKIP() << "no " << samples << "/TUM_depth.png (../shared/data/rgbd_samples absent)";
+  }
+  testing::TempDir dir;
+  std::filesystem::create_directories(dir / "rgb");
+  std::filesystem::create_directories(dir / "depth");
+  std::filesystem::copy_file(samples + "/TUM_color.png", dir / "rgb/1.000000.png");
+  std::filesystem::copy_file(samples + "/TUM_depth.png", dir / "depth/1.000000.png");
+  testing::WriteText(dir / "rgb.txt", "1.000000 rgb/1.000000.png\n");
+  testing::WriteText(dir / "depth.txt", "1.000000 depth/1.000000.png\n");
+  testing::WriteText(dir / "groundtruth.txt", "1.0 0 0 0 0 0 0 1\n");
+  PlayerConfig config;
+  config.directory = dir.str();
+  PreparedRecording rec;
+  const Status s = PrepareRecording(config, &rec);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_TRUE(rec.floor.found) << rec.floor.message;
+  const double camera_height_m = rec.T_map_world.translation().z();
+  EXPECT_GT(camera_height_m, 0.8) << rec.floor.message;
+  EXPECT_LT(camera_height_m, 2.0) << rec.floor.message;
+  // The real depth is noisy at 2-3 m: a few centimetres of spread around the plane.
+  EXPECT_LT(rec.floor.rms_m, 0.015);
+  RgbdFrame f;
+  ASSERT_TRUE(rec.reader->read(0, &f).ok());
+  // The desk top (image centre-left, rows around 230) sits at a desk's height above the floor.
+  std::vector<double> heights;
+  for (int v = 225; v < 240; ++v) {
+    for (int u = 60; u < 300; u += 4) {
+      const float z = f.depth_m.at<float>(v, u);
+      if (!std::isnan(z)) heights.push_back((rec.T_map_world * rec.camera.backProject(u, v, z)).z());
+    }
+  }
+  ASSERT_GT(heights.size(), 100u);
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  EXPECT_NEAR(heights[heights.size() / 2], 0.73, 0.08);
 }
 
 }  // namespace

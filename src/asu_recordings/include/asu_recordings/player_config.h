@@ -41,6 +41,7 @@ struct PlayerConfig {
   int min_subscribers = 0;
   double wait_for_subscribers_s = 30.0;
   bool hold_clock_at_end = true;
+  std::string info_path;  // when set, PreparedRecordingJson is written there
   Status validate() const;     // names the offending parameter
 };
 
@@ -59,6 +60,10 @@ struct PreparedRecording {
   std::string map_source;         // "parameter", "floor fit", "fallback: ...", "identity"
   std::size_t first = 0, end = 0;  // frames [first, end) are played
 };
+
+// What was prepared, as JSON for scripts: format, frames, intrinsics, the map source, the floor
+// fit and T_map_world as [x, y, z, qx, qy, qz, qw].
+std::string PreparedRecordingJson(const PreparedRecording& recording);
 
 // Fails on a bad config, a recording that does not open, intrinsics that do not fit the images,
 // or (with require_floor) no floor.

@@ -4,6 +4,7 @@
 // (no ROS master needed).
 #include <ros/ros.h>
 
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -28,6 +29,14 @@ void LogPrepared(const asu::recordings::PreparedRecording& rec, std::ostream& ou
       << q.y() << ", " << q.z() << ", " << q.w() << "]\n";
 }
 
+// ~info_path / --info FILE: what was prepared, as JSON (scripts/map_recording.sh reads it).
+bool WriteInfo(const std::string& path, const asu::recordings::PreparedRecording& rec) {
+  if (path.empty()) return true;
+  std::ofstream out(path);
+  out << asu::recordings::PreparedRecordingJson(rec);
+  return static_cast<bool>(out);
+}
+
 int RunBag(const std::vector<std::string>& args) {
   asu::recordings::PlayerConfig config;
   std::string bag;
@@ -39,6 +48,10 @@ int RunBag(const std::vector<std::string>& args) {
     return 1;
   }
   LogPrepared(rec, std::cerr);
+  if (!WriteInfo(config.info_path, rec)) {
+    std::cerr << "asu_rgbd_player: cannot write " << config.info_path << "\n";
+    return 1;
+  }
   if (rec.floor.message.size() > 0 && !rec.floor.found) {
     std::cerr << "asu_rgbd_player: WARNING: " << rec.floor.message << "\n";
   }
@@ -72,6 +85,10 @@ int main(int argc, char** argv) {
   std::ostringstream line;
   LogPrepared(rec, line);
   ROS_INFO("%s", line.str().c_str());
+  if (!WriteInfo(config.info_path, rec)) {
+    ROS_FATAL("asu_rgbd_player: cannot write ~info_path %s", config.info_path.c_str());
+    return 1;
+  }
   if (!rec.floor.message.empty() && !rec.floor.found) {
     ROS_WARN("asu_rgbd_player: %s; the map is %s. Give ~T_map_world to set it yourself.",
              rec.floor.message.c_str(), rec.map_source.c_str());

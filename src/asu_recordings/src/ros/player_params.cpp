@@ -38,7 +38,8 @@ Status LoadPlayerParams(const ros::NodeHandle& nh, PlayerConfig* p) {
       ReadParam(nh, "clock_step_s", &p->clock_step_s, &e) && ReadParam(nh, "lead_in_s", &p->lead_in_s, &e) &&
       ReadParam(nh, "min_subscribers", &p->min_subscribers, &e) &&
       ReadParam(nh, "wait_for_subscribers_s", &p->wait_for_subscribers_s, &e) &&
-      ReadParam(nh, "hold_clock_at_end", &p->hold_clock_at_end, &e);
+      ReadParam(nh, "hold_clock_at_end", &p->hold_clock_at_end, &e) &&
+      ReadParam(nh, "info_path", &p->info_path, &e);
   if (!ok) return Status::Error(e);
   if (seed < 0) return Status::Error("parameter ~floor_seed must be >= 0");
   f.seed = static_cast<std::uint32_t>(seed);
@@ -66,6 +67,8 @@ Status ParsePlayerArgs(const std::vector<std::string>& args, PlayerConfig* p, st
       return Status::Error(a + " needs a value");
     } else if (a == "--bag") {
       *bag_path = value();
+    } else if (a == "--info") {
+      p->info_path = value();
     } else if (a == "--format") {
       p->format = value();
     } else if (a == "--depth-encoding") {
