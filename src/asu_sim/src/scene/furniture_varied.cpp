@@ -210,7 +210,7 @@ FurnitureModel VariedDesk(Rng* rng) {
       m.parts.push_back(BoxPart({x, -0.02, 0.5 * under}, {bw, d - 0.04, under}, frame));
       const int drawers = UniformInt(rng, 1, 3);
       std::vector<Part> fronts;
-      AddFronts(1, drawers, bw, 0.5 * d, 0.02, under - 0.01, Shade(frame, 1.1), handle, false,
+      AddFronts(1, drawers, bw, 0.5 * d, 0.02, under - 0.01, Shade(frame, 1.1), &handle, false,
                 &fronts);
       for (Part& p : fronts) p.T_map_part.translation().x() += x;
       m.parts.insert(m.parts.end(), fronts.begin(), fronts.end());

@@ -23,9 +23,10 @@ void AddFourLegs(double w, double d, double top_z, double leg_m, double inset_m,
 void AddClutter(double x, double y, double z, double w, double d, double max_h_m, int max_items,
                 Rng* rng, std::vector<Part>* parts);
 // cols x rows door or drawer fronts on the front face at y = front_y (parts lie in
-// [front_y - 0.04, front_y]) over x in [-w/2, w/2] and z in [z0, z1], each with a handle.
+// [front_y - 0.04, front_y]) over x in [-w/2, w/2] and z in [z0, z1], each with a handle
+// unless handle is null (push-to-open fronts).
 void AddFronts(int cols, int rows, double w, double front_y, double z0, double z1,
-               const Rgb& front, const Rgb& handle, bool vertical_handles,
+               const Rgb& front, const Rgb* handle, bool vertical_handles,
                std::vector<Part>* parts);
 
 FurnitureModel VariedDiningChair(Rng* rng);

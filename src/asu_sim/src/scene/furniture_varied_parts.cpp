@@ -78,18 +78,19 @@ void AddClutter(double x, double y, double z, double w, double d, double max_h_m
 }
 
 void AddFronts(int cols, int rows, double w, double front_y, double z0, double z1,
-               const Rgb& front, const Rgb& handle, bool vertical_handles,
+               const Rgb& front, const Rgb* handle, bool vertical_handles,
                std::vector<Part>* parts) {
   const double cw = w / cols, rh = (z1 - z0) / rows;
   for (int c = 0; c < cols; ++c) {
     for (int r = 0; r < rows; ++r) {
       const double x = -0.5 * w + (c + 0.5) * cw, z = z0 + (r + 0.5) * rh;
       parts->push_back(BoxPart({x, front_y - 0.03, z}, {cw - 0.01, 0.02, rh - 0.01}, front));
+      if (handle == nullptr) continue;
       const double hx = vertical_handles && cols > 1 ? x + (c < cols / 2 ? 0.35 : -0.35) * cw : x;
       const Vector3d size = vertical_handles ? Vector3d(0.02, 0.02, std::min(0.14, 0.5 * rh))
                                              : Vector3d(std::min(0.14, 0.5 * cw), 0.02, 0.02);
       const double hz = vertical_handles ? z : z + 0.3 * rh;
-      parts->push_back(BoxPart({hx, front_y - 0.01, hz}, size, handle));
+      parts->push_back(BoxPart({hx, front_y - 0.01, hz}, size, *handle));
     }
   }
 }

@@ -22,6 +22,7 @@ FurnitureModel Cabinet(Rng* rng, SemanticClass c, const char* kind, double w, do
   const Rgb body = WideColour(rng);
   const Rgb front = Chance(rng, 0.6) ? Shade(body, Uniform(rng, 0.85, 1.15)) : WideColour(rng);
   const Rgb handle = WideColour(rng);
+  const Rgb* handles = Chance(rng, 0.6) ? &handle : nullptr;
   m.half_m = {0.5 * w, 0.5 * d};
   const int base = UniformInt(rng, 0, 2);  // 0 plinth, 1 legs, 2 flush
   const double base_h = base == 2 ? 0.0 : Uniform(rng, 0.06, 0.18);
@@ -41,11 +42,11 @@ FurnitureModel Cabinet(Rng* rng, SemanticClass c, const char* kind, double w, do
   const double split = drawer_rows > 0 && door_cols > 0 ? z1 - 0.18 * drawer_rows : z0;
   if (drawer_rows > 0) {
     AddFronts(door_cols > 0 ? door_cols : std::min(2, static_cast<int>(w / 0.9) + 1),
-              drawer_rows, w, 0.5 * d, door_cols > 0 ? split : z0, z1, front, handle, false,
+              drawer_rows, w, 0.5 * d, door_cols > 0 ? split : z0, z1, front, handles, false,
               &m.parts);
   }
   if (door_cols > 0) {
-    AddFronts(door_cols, 1, w, 0.5 * d, z0, drawer_rows > 0 ? split : z1, front, handle, true,
+    AddFronts(door_cols, 1, w, 0.5 * d, z0, drawer_rows > 0 ? split : z1, front, handles, true,
               &m.parts);
   }
   return m;

@@ -154,6 +154,7 @@ Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene
   const house::Structure structure = house::BuildStructure(house_config, layout, &rng);
   house::Furnishing furnishing = house::FurnishHouse(house_config, layout, structure, &rng);
   if (rng.varied()) {
+    house::TrimToBudget(structure.objects, &furnishing);
     house::AddDeskScreens(structure.objects, &furnishing, &rng);
     house::AddSurfaceClutter(structure.objects, &furnishing, &rng);
   }

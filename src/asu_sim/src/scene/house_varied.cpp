@@ -18,6 +18,9 @@ namespace {
 // stay within it too.
 constexpr std::size_t kHousePartBudget = 360;
 constexpr std::size_t kHouseTriangleBudget = 7000;
+// The hard limits of a varied house.
+constexpr std::size_t kMaxHouseParts = 400;
+constexpr std::size_t kMaxHouseTriangles = 9000;
 
 struct Cost {
   std::size_t parts = 0, triangles = 0;
@@ -91,6 +94,21 @@ HouseConfig VariedDimensions(const HouseConfig& config, Rng* rng) {
   c.wall_thickness_m = Uniform(rng, 0.08, std::min(0.25, 2.0 * config.robot_radius_m));
   c.door_height_m = Uniform(rng, 2.0, std::min(2.2, c.wall_height_m - 0.1));
   return c;
+}
+
+void TrimToBudget(const std::vector<SceneObject>& structure, Furnishing* furnishing) {
+  Cost cost = HouseCost(structure, *furnishing);
+  while (!furnishing->objects.empty() &&
+         (cost.parts > kMaxHouseParts || cost.triangles > kMaxHouseTriangles)) {
+    Cost last;
+    last.add(furnishing->objects.back());
+    cost.parts -= last.parts;
+    cost.triangles -= last.triangles;
+    furnishing->objects.pop_back();
+    furnishing->room_of.pop_back();
+  }
+  furnishing->support_of.resize(std::min(furnishing->support_of.size(),
+                                         furnishing->objects.size()));
 }
 
 void AddDeskScreens(const std::vector<SceneObject>& structure, Furnishing* furnishing, Rng* rng) {

@@ -12,6 +12,11 @@ namespace asu::sim::house {
 // validate() demands) and door height 2.0-2.2 m (below the ceiling) drawn for one house.
 HouseConfig VariedDimensions(const HouseConfig& config, Rng* rng);
 
+// Drops the last-placed pieces (the extras come last) while the house, structure included, has
+// more than 400 parts or 9000 triangles: main furniture is not budgeted by house_furnish.cpp,
+// and varied pieces have more parts than classic ones.
+void TrimToBudget(const std::vector<SceneObject>& structure, Furnishing* furnishing);
+
 // A screen (class television: NYU40 labels monitors as televisions) on the back of some desks,
 // as an object of its own that stands on the desk (support_of), while the house stays within
 // the renderer's part and triangle budget. A desk's first part is its top (MakeDesk builds it so).
