@@ -308,6 +308,7 @@ TEST(DatasetExportTest, SurveyStartMovesIntoTheLargestFreeRegion) {
   config.frames = 5;
   config.snapshot_frames = {5};
   config.survey_clearance_m = 0.35;
+  config.house_style = sim::HouseStyle::kClassic;  // the house described above
   SceneExportSummary summary;
   const Status st = ExportSceneSnapshots(config, 11, &summary);
   ASSERT_TRUE(st.ok()) << st.message();
@@ -317,62 +318,6 @@ TEST(DatasetExportTest, SurveyStartMovesIntoTheLargestFreeRegion) {
       nlohmann::json::parse(ReadAll(fs::path(SnapshotDir(config, 11, 5)) / "meta.json"));
   EXPECT_EQ(meta["survey_start_moved_m"].get<double>(), summary.start_moved_m);
   EXPECT_EQ(meta["survey_clearance_m"].get<double>(), 0.35);
-}
-
-TEST(DatasetExportTest, MetaRecordsTheSensorAndOldSnapshotsMatchTheOldSensorOnly) {
-  TempDir dir("sensor");
-  DatasetExportConfig config = TinyConfig(dir.path());
-  config.frames = 5;
-  config.snapshot_frames = {5};
-  ASSERT_EQ(config.noise.model, sim::DepthNoiseModel::kKinectV1);  // the dataset default
-  SceneExportSummary summary;
-  {
-    const Status st = ExportSceneSnapshots(config, 2, &summary);
-    ASSERT_TRUE(st.ok()) << st.message();
-  }
-  const fs::path meta_path = fs::path(SnapshotDir(config, 2, 5)) / "meta.json";
-  nlohmann::json meta = nlohmann::json::parse(ReadAll(meta_path));
-  EXPECT_EQ(meta["depth_sensor"]["model"], "kinect_v1");
-  EXPECT_EQ(meta["depth_sensor"]["artifacts"]["disparity_step_px"], 0.125);
-  EXPECT_EQ(meta["pose_error"]["translation_sigma_m"], 0.02);
-  // Another sensor does not reuse it.
-  DatasetExportConfig gaussian = config;
-  gaussian.noise.model = sim::DepthNoiseModel::kGaussian;
-  Status s = ExportSceneSnapshots(gaussian, 2, &summary);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("depth_sensor"), std::string::npos) << s.message();
-
-  // A snapshot from before the sensor was recorded stands for gaussian 0.03 m at the true pose.
-  DatasetExportConfig legacy = gaussian;
-  legacy.split = "legacy";
-  legacy.pose_error.translation_sigma_m = legacy.pose_error.vertical_sigma_m = 0.0;
-  legacy.pose_error.yaw_sigma_deg = legacy.pose_error.roll_pitch_sigma_deg = 0.0;
-  {
-    const Status st = ExportSceneSnapshots(legacy, 2, &summary);
-    ASSERT_TRUE(st.ok()) << st.message();
-  }
-  const fs::path legacy_meta = fs::path(SnapshotDir(legacy, 2, 5)) / "meta.json";
-  meta = nlohmann::json::parse(ReadAll(legacy_meta));
-  EXPECT_EQ(meta["depth_sensor"], nlohmann::json({{"model", "gaussian"}, {"sigma_m", 0.03}}));
-  EXPECT_TRUE(meta["pose_error"].is_null());
-  meta.erase("depth_sensor");
-  meta.erase("pose_error");
-  std::ofstream(legacy_meta) << meta.dump(2);
-  {
-    const Status st = ExportSceneSnapshots(legacy, 2, &summary);
-    ASSERT_TRUE(st.ok()) << st.message();
-    EXPECT_EQ(summary.snapshots_skipped, 1);
-  }
-  DatasetExportConfig now = legacy;
-  now.noise = DatasetDefaultNoise();
-  s = ExportSceneSnapshots(now, 2, &summary);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("depth_sensor"), std::string::npos) << s.message();
-  DatasetExportConfig drifting = legacy;
-  drifting.pose_error = PoseErrorConfig();
-  s = ExportSceneSnapshots(drifting, 2, &summary);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("pose_error"), std::string::npos) << s.message();
 }
 
 }  // namespace

@@ -31,7 +31,34 @@ TEST(DatasetOptionsTest, DefaultsAreTheRealisticSensor) {
   EXPECT_TRUE(options.config.pose_error.enabled());
   EXPECT_DOUBLE_EQ(options.config.pose_error.translation_sigma_m, 0.02);
   EXPECT_DOUBLE_EQ(options.config.pose_error.yaw_sigma_deg, 0.5);
+  EXPECT_EQ(options.config.house_style, sim::HouseStyle::kVaried);
+  EXPECT_TRUE(options.config.model_library_dir.empty());
   EXPECT_FALSE(options.help);
+}
+
+TEST(DatasetOptionsTest, HouseAndLibraryFlags) {
+  DatasetToolOptions options;
+  ASSERT_TRUE(ParseDatasetToolArgs(Args({"--house-style", "classic", "--model-library", "/m",
+                                         "--library-exclude", "goetz_sofa,kitchen_*",
+                                         "--library-fraction", "0.25"}),
+                                   &options)
+                  .ok());
+  EXPECT_EQ(options.config.house_style, sim::HouseStyle::kClassic);
+  EXPECT_EQ(options.config.model_library_dir, "/m");
+  EXPECT_EQ(options.config.library_exclude,
+            (std::vector<std::string>{"goetz_sofa", "kitchen_*"}));
+  EXPECT_TRUE(options.config.library_include.empty());
+  EXPECT_DOUBLE_EQ(options.config.library_fraction, 0.25);
+  EXPECT_EQ(options.config.model_library, nullptr);  // the tool loads it
+  ASSERT_TRUE(ParseDatasetToolArgs(Args({"--model-library", "/m", "--library-models", "sofa"}),
+                                   &options)
+                  .ok());
+  EXPECT_EQ(options.config.library_include, (std::vector<std::string>{"sofa"}));
+  EXPECT_EQ(ErrorOf(Args({"--house-style", "fancy"})).rfind("--house-style:", 0), 0u);
+  EXPECT_EQ(ErrorOf(Args({"--library-models", "sofa"})).rfind("--library-models:", 0), 0u);
+  EXPECT_EQ(ErrorOf(Args({"--model-library", "/m", "--library-fraction", "2"}))
+                .rfind("--library-fraction:", 0),
+            0u);
 }
 
 TEST(DatasetOptionsTest, SensorAndPoseErrorFlags) {

@@ -25,7 +25,17 @@ int main(int argc, char** argv) {
     std::cout << asu::semantic::DatasetToolUsage();
     return 0;
   }
-  const asu::semantic::DatasetExportConfig& config = options.config;
+  asu::semantic::DatasetExportConfig& config = options.config;
+  if (!config.model_library_dir.empty()) {  // once for all seeds
+    std::vector<std::string> warnings;
+    if (asu::Status s = asu::semantic::LoadDatasetModelLibrary(&config, &warnings); !s.ok()) {
+      std::cerr << "asu_semantic_dataset: --model-library: " << s.message() << "\n";
+      return 2;
+    }
+    for (const std::string& w : warnings) std::cerr << "model library: " << w << "\n";
+    std::fprintf(stderr, "model library %s: %zu models\n", config.model_library_dir.c_str(),
+                 config.model_library->models.size());
+  }
   const std::vector<std::uint32_t>& seeds = options.seeds;
 
   asu::Stopwatch total;

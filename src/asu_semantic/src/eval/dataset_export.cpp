@@ -17,6 +17,7 @@
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/house_generator.h"
 #include "asu_sim/kinect_sensor.h"
+#include "asu_sim/model_library_loader.h"
 #include "asu_sim/navigability.h"
 #include "asu_sim/renderer.h"
 
@@ -59,9 +60,54 @@ Status DatasetExportConfig::validate() const {
   if (!(survey_clearance_m >= 0.0) || !std::isfinite(survey_clearance_m)) {
     return Status::Error("survey_clearance_m: must be >= 0 and finite");
   }
+  if (!(library_fraction >= 0.0 && library_fraction <= 1.0)) {
+    return Status::Error("library_fraction: must be in [0, 1]");
+  }
+  if (model_library_dir.empty() && (!library_include.empty() || !library_exclude.empty())) {
+    return Status::Error("library_include: model filters need model_library_dir");
+  }
   if (Status s = noise.validate(); !s.ok()) return Status::Error("noise: " + s.message());
   if (Status s = pose_error.validate(); !s.ok()) return Status::Error("pose_error: " + s.message());
   return Status::Ok();
+}
+
+Status LoadDatasetModelLibrary(DatasetExportConfig* config, std::vector<std::string>* warnings) {
+  sim::ModelLibraryOptions options;
+  options.include = config->library_include;
+  options.exclude = config->library_exclude;
+  auto library = std::make_shared<sim::ModelLibrary>();
+  // The real path: the loader normalises lexically, which takes "a/link/.." for "a".
+  std::error_code ec;
+  const fs::path real = fs::canonical(config->model_library_dir, ec);
+  const std::string dir = ec ? config->model_library_dir : real.string();
+  if (Status s = sim::LoadModelLibrary(dir, options, library.get(), warnings); !s.ok()) {
+    return Status::Error("model_library_dir: " + s.message());
+  }
+  config->model_library = std::move(library);
+  return Status::Ok();
+}
+
+sim::HouseConfig DatasetHouseConfig(const DatasetExportConfig& config, std::uint32_t seed) {
+  sim::HouseConfig house;
+  house.min_floor_area_m2 = config.area_min_m2;
+  house.max_floor_area_m2 = config.area_max_m2;
+  house.target_floor_area_m2 = FloorAreaForSeed(seed, config.area_min_m2, config.area_max_m2);
+  house.style = config.house_style;
+  house.model_library = config.model_library;
+  house.library_fraction = config.library_fraction;
+  return house;
+}
+
+sim::RenderConfig DatasetRenderConfig(const DatasetExportConfig& config, std::uint32_t seed) {
+  sim::RenderConfig render;  // Kinect v1 intrinsics and range
+  render.noise = config.noise;
+  render.noise.seed = seed;
+  return render;
+}
+
+// Its own stream: the same seed's depth noise must not replay it.
+std::uint64_t DatasetPoseErrorSeed(std::uint32_t seed) {
+  return std::uint64_t{seed} ^ 0x506F73654572726Full;
 }
 
 double FloorAreaForSeed(std::uint32_t seed, double min_m2, double max_m2) {
@@ -145,52 +191,6 @@ Status WriteSnapshotArrays(const fusion::TsdfVolume& volume, const GroundTruthLo
 
 namespace {
 
-// The settings a snapshot depends on: an existing snapshot must match them to be reused.
-nlohmann::json SettingsJson(const DatasetExportConfig& config, std::uint32_t seed) {
-  return {{"format", kDatasetFormat},
-          {"seed", seed},
-          {"split", config.split},
-          {"trajectory_frames", config.frames},
-          {"step_m", config.step_m},
-          {"area_min_m2", config.area_min_m2},
-          {"area_max_m2", config.area_max_m2},
-          {"survey_clearance_m", config.survey_clearance_m},
-          {"depth_sensor", DepthSensorSettingsJson(config.noise)},
-          {"pose_error", PoseErrorSettingsJson(config.pose_error)}};
-}
-
-// Ok with *exists = false when dir has no meta.json; an error when it has one made otherwise.
-Status CheckExisting(const std::string& dir, const nlohmann::json& settings, bool* exists,
-                     SnapshotStats* stats) {
-  const fs::path meta_path = fs::path(dir) / "meta.json";
-  std::error_code ec;
-  *exists = fs::exists(meta_path, ec);
-  if (!*exists) return Status::Ok();
-  nlohmann::json meta;
-  try {
-    std::ifstream in(meta_path);
-    in >> meta;
-  } catch (const std::exception& e) {
-    return Status::Error(meta_path.string() + ": unreadable (" + e.what() +
-                         "); delete the folder to rewrite it");
-  }
-  const nlohmann::json legacy = LegacyDatasetSettings();
-  for (auto it = settings.begin(); it != settings.end(); ++it) {
-    const bool recorded = meta.contains(it.key());
-    if (!recorded && legacy.contains(it.key()) && legacy[it.key()] == it.value()) continue;
-    if (!recorded || meta[it.key()] != it.value()) {
-      return Status::Error(meta_path.string() + ": made with " + it.key() + " = " +
-                           (recorded ? meta[it.key()].dump()
-                                     : legacy.contains(it.key()) ? legacy[it.key()].dump()
-                                                                 : "(none)") +
-                           ", not " + it.value().dump() + "; use another --out or delete it");
-    }
-  }
-  stats->num_blocks = meta.value("num_blocks", std::size_t{0});
-  stats->target_voxels = meta.value("num_target_voxels", std::size_t{0});
-  return Status::Ok();
-}
-
 Status WriteSnapshot(const DatasetExportConfig& config, std::uint32_t seed, int frames,
                      const fusion::TsdfVolume& volume, const GroundTruthLookup& lookup,
                      const SceneExportSummary& scene, SnapshotStats* stats) {
@@ -203,7 +203,7 @@ Status WriteSnapshot(const DatasetExportConfig& config, std::uint32_t seed, int 
   }
   if (Status s = WriteSnapshotArrays(volume, lookup, tmp_dir.string(), stats); !s.ok()) return s;
   const fusion::TsdfConfig& tsdf = volume.config();
-  nlohmann::json meta = SettingsJson(config, seed);
+  nlohmann::json meta = DatasetSettingsJson(config, seed);
   meta["frames"] = frames;
   meta["voxel_size_m"] = tsdf.voxel_size_m;
   meta["truncation_distance_m"] = tsdf.truncation_distance_m;
@@ -268,21 +268,19 @@ double PlaceSurveyStart(const sim::RobotConfig& robot, const sim::SurveyConfig& 
   return std::sqrt(best_d2);
 }
 
+namespace {
 
-Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t seed,
-                            SceneExportSummary* summary) {
-  Stopwatch watch;
-  *summary = SceneExportSummary();
-  summary->seed = seed;
-  if (Status s = config.validate(); !s.ok()) return s;
-  const nlohmann::json settings = SettingsJson(config, seed);
+// ExportSceneSnapshots with config.model_library loaded (when a library is asked for).
+Status ExportWithLibrary(const DatasetExportConfig& config, std::uint32_t seed,
+                         SceneExportSummary* summary, const Stopwatch& watch) {
+  const nlohmann::json settings = DatasetSettingsJson(config, seed);
   // Which snapshots are missing; the survey runs only as far as the last of them.
   std::vector<int> missing;
   for (int f : config.snapshot_frames) {
     bool exists = false;
     SnapshotStats existing;
-    if (Status s = CheckExisting(SnapshotDir(config, seed, f), settings, &exists, &existing);
-        !s.ok()) {
+    const std::string dir = SnapshotDir(config, seed, f);
+    if (Status s = CheckExistingSnapshot(dir, settings, &exists, &existing); !s.ok()) {
       return SeedError(seed, s.message());
     }
     if (exists) {
@@ -298,10 +296,7 @@ Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t see
     return Status::Ok();
   }
 
-  sim::HouseConfig house;
-  house.min_floor_area_m2 = config.area_min_m2;
-  house.max_floor_area_m2 = config.area_max_m2;
-  house.target_floor_area_m2 = summary->target_floor_area_m2;
+  const sim::HouseConfig house = DatasetHouseConfig(config, seed);
   if (Status s = house.validate(); !s.ok()) return SeedError(seed, "house: " + s.message());
   sim::Scene scene;
   if (Status s = sim::GenerateHouse(house, seed, &scene); !s.ok()) {
@@ -330,15 +325,12 @@ Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t see
                                " poses, fewer than " + std::to_string(missing.back()));
   }
 
-  sim::RenderConfig render_config;  // Kinect v1 intrinsics and range
-  render_config.noise = config.noise;
-  render_config.noise.seed = seed;
+  const sim::RenderConfig render_config = DatasetRenderConfig(config, seed);
   if (Status s = render_config.validate(); !s.ok())
     return SeedError(seed, "render: " + s.message());
   sim::Renderer renderer(scene, sim::RendererConfigFor(render_config));
   const std::unique_ptr<sim::KinectSensor> kinect = sim::MakeKinectSensor(render_config);
-  // Its own stream: the same seed's depth noise must not replay it.
-  PoseErrorModel pose_error(config.pose_error, std::uint64_t{seed} ^ 0x506F73654572726Full);
+  PoseErrorModel pose_error(config.pose_error, DatasetPoseErrorSeed(seed));
   const fusion::TsdfConfig tsdf_config;
   fusion::TsdfVolume volume(tsdf_config);
   fusion::TsdfIntegrator integrator;
@@ -380,6 +372,26 @@ Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t see
   }
   summary->seconds = watch.elapsedMs() / 1000.0;
   return Status::Ok();
+}
+
+}  // namespace
+
+Status ExportSceneSnapshots(const DatasetExportConfig& config, std::uint32_t seed,
+                            SceneExportSummary* summary) {
+  Stopwatch watch;
+  *summary = SceneExportSummary();
+  summary->seed = seed;
+  if (Status s = config.validate(); !s.ok()) return s;
+  DatasetExportConfig loaded;
+  const DatasetExportConfig* used = &config;
+  if (!config.model_library_dir.empty() && !config.model_library) {
+    loaded = config;
+    if (Status s = LoadDatasetModelLibrary(&loaded, nullptr); !s.ok()) {
+      return SeedError(seed, s.message());
+    }
+    used = &loaded;
+  }
+  return ExportWithLibrary(*used, seed, summary, watch);
 }
 
 }  // namespace asu::semantic

@@ -13,6 +13,9 @@ constexpr char kUsage[] =
     "                            [--area-min-m2 60] [--area-max-m2 250] [--step-m 0.1]\n"
     "                            [--clearance-m 0.15] [--sensor kinect_v1]\n"
     "                            [--pose-error-m 0.02] [--pose-error-deg 0.5]\n"
+    "                            [--house-style varied] [--model-library DIR\n"
+    "                            [--library-models G,...] [--library-exclude G,...]\n"
+    "                            [--library-fraction 0.5]]\n"
     "  Writes DIR/NAME/s<seed>_f<F>/{blocks,tsdf,rgb,target,instance}.npy + meta.json for\n"
     "  every seed (ranges inclusive) and snapshot frame count F (ascending, <= frames; default\n"
     "  frames/6, frames/3, 2*frames/3, frames, i.e. 150,300,600,900). The target floor area of\n"
@@ -26,6 +29,11 @@ constexpr char kUsage[] =
     "  --pose-error-m S / --pose-error-deg S: the drifting localisation error of the poses fusion\n"
     "  is given (frames are rendered at the true pose): sigma S of x and y (z: S/4), sigma S of\n"
     "  yaw (roll, pitch: 0.3 S); 0 and 0 fuse at the true pose.\n"
+    "  --house-style: classic (the benchmark houses) or varied (wider colours, textures, room\n"
+    "  shapes and furniture proportions). --model-library DIR: Gazebo model folders (e.g.\n"
+    "  ../shared/models/pal_furniture) swapped in for --library-fraction of the furniture\n"
+    "  pieces of their classes; --library-models / --library-exclude: folder name globs to use\n"
+    "  only / to leave out (e.g. the held-out models of training/splits.json).\n"
     "  Exit 0 ok, 1 a seed failed, 2 bad arguments.\n";
 
 bool ParseUint(const std::string& text, unsigned long long max, unsigned long long* value) {
@@ -86,6 +94,8 @@ std::string OptionOfField(const std::string& field) {
   if (field == "survey_clearance_m") return "--clearance-m";
   if (field == "noise") return "--sensor";
   if (field == "pose_error") return "--pose-error-m/--pose-error-deg";
+  if (field == "model_library_dir") return "--model-library";
+  if (field == "library_include") return "--library-models";
   std::string option = "--" + field;
   for (char& c : option) c = c == '_' ? '-' : c;
   return option;
@@ -158,6 +168,17 @@ Status ParseDatasetToolArgs(const std::vector<std::string>& args, DatasetToolOpt
       if (!ParseDouble(value, &x)) return Bad(key, not_a_number);
       config.pose_error.yaw_sigma_deg = x;
       config.pose_error.roll_pitch_sigma_deg = 0.3 * x;
+    } else if (key == "--house-style") {
+      if (!sim::HouseStyleFromName(value, &config.house_style))
+        return Bad(key, "expected classic or varied, got '" + value + "'");
+    } else if (key == "--model-library") {
+      config.model_library_dir = value;
+    } else if (key == "--library-models") {
+      config.library_include = SplitComma(value);
+    } else if (key == "--library-exclude") {
+      config.library_exclude = SplitComma(value);
+    } else if (key == "--library-fraction") {
+      if (!ParseDouble(value, &config.library_fraction)) return Bad(key, not_a_number);
     } else {
       return Bad(key, "unknown argument");
     }

@@ -1,6 +1,7 @@
-// The training dataset of the semantic network: for one seed, a generated house is surveyed with
-// the simulated Kinect (by default the full Kinect v1 model: axial noise, disparity steps and
-// missing returns) and fused into a TSDF volume from poses with a drifting localisation error; at chosen frame counts (the partial
+// The training dataset of the semantic network: for one seed, a generated house (varied style by
+// default, optionally with library furniture) is surveyed with the simulated Kinect (by default
+// the full Kinect v1 model: axial noise, disparity steps and missing returns) and fused into a
+// TSDF volume from poses with a drifting localisation error; at chosen frame counts (the partial
 // volumes the robot meets online) the whole volume is written with the ground-truth targets of
 // its surface voxels (label_targets.h) as one snapshot folder:
 //   <out_dir>/<split>/s<seed>_f<frames>/
@@ -10,7 +11,7 @@
 //     rgb.npy      uint8  (K, 8, 8, 8, 3) voxel colour (0 where unobserved)
 //     target.npy   uint8  (K, 8, 8, 8)    target class (255 = none)
 //     instance.npy uint16 (K, 8, 8, 8)    target instance (0 = none)
-//     meta.json    the settings and counts ("format": 1)
+//     meta.json    the settings and counts ("format": 1; dataset_settings.h)
 // A snapshot is written into a hidden temporary folder and renamed when complete, so a folder
 // with meta.json is always whole; existing snapshots are skipped (the export resumes). The same
 // seed and config give byte-identical files.
@@ -18,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,8 @@
 #include "asu_semantic/eval/pose_error.h"
 #include "asu_sim/depth_noise.h"
 #include "asu_sim/house_generator.h"
+#include "asu_sim/model_library.h"
+#include "asu_sim/renderer.h"
 #include "asu_sim/robot_physics.h"
 #include "asu_sim/scene.h"
 
@@ -59,8 +63,33 @@ struct DatasetExportConfig {
   // The pose fusion is given: the true pose plus this drifting error (disabled when every sigma
   // is 0); the frames are rendered at the true pose.
   PoseErrorConfig pose_error;
+  // The houses: their style, and furniture from a library of Gazebo model folders
+  // (asu_sim/model_library_loader.h) swapped in for library_fraction of the pieces of the
+  // classes it has. meta.json records the style and the names of the models loaded; snapshots
+  // from before count as classic without a library.
+  sim::HouseStyle house_style = sim::HouseStyle::kVaried;
+  std::string model_library_dir;             // empty: no library
+  std::vector<std::string> library_include;  // model folder globs; empty: every model
+  std::vector<std::string> library_exclude;  // model folder globs left out
+  double library_fraction = sim::HouseConfig().library_fraction;
+  // The library loaded from model_library_dir (LoadDatasetModelLibrary, once per process);
+  // when null with model_library_dir set, ExportSceneSnapshots loads it itself for each call.
+  std::shared_ptr<const sim::ModelLibrary> model_library;
   Status validate() const;  // names the offending field ("noise.", "pose_error." prefixes)
 };
+
+// Loads config->model_library from config->model_library_dir with its include/exclude filters
+// (the built-in class map). Errors name the folder; warnings (may be null) list skipped folders.
+Status LoadDatasetModelLibrary(DatasetExportConfig* config, std::vector<std::string>* warnings);
+
+// The pieces of the survey ExportSceneSnapshots runs, for code that must reproduce its volumes
+// (the benchmark's house scenes): seed's house config (area from FloorAreaForSeed, style,
+// library), its render config (config.noise seeded with seed; build the Renderer with
+// sim::RendererConfigFor and apply sim::MakeKinectSensor's sensor to each frame), and the seed of
+// its PoseErrorModel (config.pose_error; fuse at next(T_map_optical) of each frame in order).
+sim::HouseConfig DatasetHouseConfig(const DatasetExportConfig& config, std::uint32_t seed);
+sim::RenderConfig DatasetRenderConfig(const DatasetExportConfig& config, std::uint32_t seed);
+std::uint64_t DatasetPoseErrorSeed(std::uint32_t seed);
 
 // The target floor area of seed's house: uniform in [min_m2, max_m2], from a fixed hash of seed.
 double FloorAreaForSeed(std::uint32_t seed, double min_m2, double max_m2);
