@@ -9,6 +9,7 @@ find_package(catkin REQUIRED COMPONENTS asu_core asu_ros_common roscpp rosbag ro
              std_msgs sensor_msgs geometry_msgs tf2_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+find_package(nlohmann_json REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -22,7 +23,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${Open
 # ROS-free core (src/*.cpp): asu_core, Eigen and OpenCV only, never roscpp.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(asu_recordings ${CORE_SOURCES})
-target_link_libraries(asu_recordings ${asu_core_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(asu_recordings ${asu_core_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 
 # ROS adapter and nodes.
 file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)

@@ -17,6 +17,7 @@
   <depend>tf2_msgs</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
+  <depend>nlohmann-json3-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>asu_sim</test_depend>
 </package>

@@ -1,5 +1,9 @@
 #include "asu_recordings/player_config.h"
 
+#include <filesystem>
+
+#include "asu_recordings/intrinsics_io.h"
+
 #include <iomanip>
 #include <sstream>
 
@@ -104,7 +108,8 @@ std::string PreparedRecordingJson(const PreparedRecording& p) {
      << ",\n  \"end_frame\": " << p.end << ",\n  \"camera\": {\"width_px\": " << p.camera.width_px
      << ", \"height_px\": " << p.camera.height_px << ", \"fx_px\": " << p.camera.fx_px
      << ", \"fy_px\": " << p.camera.fy_px << ", \"cx_px\": " << p.camera.cx_px
-     << ", \"cy_px\": " << p.camera.cy_px << "},\n  \"map_source\": " << quoted(p.map_source)
+     << ", \"cy_px\": " << p.camera.cy_px << ", \"source\": " << quoted(p.camera_source)
+     << "},\n  \"map_source\": " << quoted(p.map_source)
      << ",\n  \"floor_found\": " << (p.floor.found ? "true" : "false")
      << ",\n  \"floor_message\": " << quoted(p.floor.message) << ",\n  \"T_map_world\": [" << t.x()
      << ", " << t.y() << ", " << t.z() << ", " << q.x() << ", " << q.y() << ", " << q.z() << ", "
@@ -131,8 +136,15 @@ Status PrepareRecording(const PlayerConfig& config, PreparedRecording* out) {
   p.end = p.reader->size();
   if (config.max_frames > 0) p.end = std::min(p.end, p.first + config.max_frames);
   CameraPreset(config.camera, format, &p.camera);
-  const bool explicit_camera =
+  bool explicit_camera =
       config.fx_px > 0.0 && config.fy_px > 0.0 && config.cx_px > 0.0 && config.cy_px > 0.0;
+  const std::string intrinsics_file = config.directory + "/camera_intrinsic.json";
+  p.camera_source = "preset '" + config.camera + "'";
+  if (config.camera == "default" && !explicit_camera && std::filesystem::exists(intrinsics_file)) {
+    if (Status s = ReadOpen3dIntrinsics(intrinsics_file, &p.camera); !s.ok()) return s;
+    explicit_camera = true;  // the file gives the size too
+    p.camera_source = intrinsics_file;
+  }
   if (config.fx_px > 0.0) p.camera.fx_px = config.fx_px;
   if (config.fy_px > 0.0) p.camera.fy_px = config.fy_px;
   if (config.cx_px > 0.0) p.camera.cx_px = config.cx_px;
@@ -143,8 +155,8 @@ Status PrepareRecording(const PlayerConfig& config, PreparedRecording* out) {
   if (Status s = FirstFrames(config, p, &samples, &size); !s.ok()) return s;
   if (!explicit_camera && (size.width != p.camera.width_px || size.height != p.camera.height_px)) {
     std::ostringstream ss;
-    ss << "the images are " << size.width << "x" << size.height << " but the intrinsics preset '"
-       << config.camera << "' is for " << p.camera.width_px << "x" << p.camera.height_px
+    ss << "the images are " << size.width << "x" << size.height << " but the intrinsics ("
+       << p.camera_source << ") are for " << p.camera.width_px << "x" << p.camera.height_px
        << ": give all of ~fx_px ~fy_px ~cx_px ~cy_px";
     return Status::Error(ss.str());
   }

@@ -29,11 +29,14 @@ TEST_P(SimSequence_, ReadBackAndFloorFound) {
   PlayerConfig player;
   player.directory = dir.str();
   player.floor.num_frames = 4;
-  player.camera = "kinect";  // the simulator's camera (7-Scenes' own default is 585 px)
   PreparedRecording rec;
   const Status s = PrepareRecording(player, &rec);
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(rec.reader->format(), GetParam());
+  // The simulator's Kinect from the camera_intrinsic.json written next to the images (7-Scenes'
+  // own default would be 585 px).
+  EXPECT_DOUBLE_EQ(rec.camera.fx_px, 525.0);
+  EXPECT_NE(rec.camera_source.find("camera_intrinsic.json"), std::string::npos);
   ASSERT_EQ(rec.reader->size(), 12u);
   for (std::size_t i = 0; i < rec.reader->size(); i += 5) {
     RgbdFrame f;

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iomanip>
 
+#include "asu_recordings/intrinsics_io.h"
 #include "asu_recordings/sequence_writer.h"
 #include "asu_sim/ground_truth.h"
 #include "asu_sim/renderer.h"
@@ -67,6 +68,10 @@ Status WriteSimSequence(const SimSequenceConfig& config, SimSequence* written) {
     out.stamp_s.push_back(f.stamp_s);
   }
   if (Status s = writer.close(); !s.ok()) return s;
+  if (Status s = WriteOpen3dIntrinsics(config.directory + "/camera_intrinsic.json", render.camera);
+      !s.ok()) {
+    return s;
+  }
   if (config.write_ground_truth) {
     if (Status s = sim::SaveGroundTruthPly(sim::ComputeGroundTruth(scene),
                                            config.directory + "/ground_truth.ply");

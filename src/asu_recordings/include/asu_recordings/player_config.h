@@ -19,7 +19,9 @@ struct PlayerConfig {
   std::string format = "auto";  // auto, tum, redwood, 7scenes
   double rate = 1.0;            // recording seconds per wall second (> 0)
   std::string depth_encoding = "32FC1";  // or 16UC1 (millimetres)
-  std::string camera = "default";        // intrinsics preset (CameraPreset)
+  // Intrinsics preset (CameraPreset); with "default", a camera_intrinsic.json (Open3D's format)
+  // in the recording's folder wins over the layout's default.
+  std::string camera = "default";
   // > 0 overrides the preset's value; with all four given, images of any size are accepted.
   double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
   RecordingConfig recording;
@@ -55,6 +57,7 @@ struct PlaybackCounts {
 struct PreparedRecording {
   std::unique_ptr<RecordingReader> reader;
   PinholeCamera camera;
+  std::string camera_source;      // "preset 'NAME'" or the camera_intrinsic.json read
   Isometry3d T_map_world = Isometry3d::Identity();
   FloorFit floor;                 // floor.message is empty when no fit was run
   std::string map_source;         // "parameter", "floor fit", "fallback: ...", "identity"

@@ -20,7 +20,8 @@ void LogPrepared(const asu::recordings::PreparedRecording& rec, std::ostream& ou
   const asu::PinholeCamera& c = rec.camera;
   out << "asu_rgbd_player: " << rec.reader->describe() << "; playing frames [" << rec.first << ", "
       << rec.end << "); intrinsics " << c.width_px << "x" << c.height_px << " fx " << c.fx_px
-      << " fy " << c.fy_px << " cx " << c.cx_px << " cy " << c.cy_px << "; map frame: "
+      << " fy " << c.fy_px << " cx " << c.cx_px << " cy " << c.cy_px << " (" << rec.camera_source
+      << "); map frame: "
       << rec.map_source;
   if (!rec.floor.message.empty()) out << " (" << rec.floor.message << ")";
   const Eigen::Quaterniond q(rec.T_map_world.linear());
