@@ -22,11 +22,15 @@ constexpr std::size_t kHouseTriangleBudget = 7000;
 constexpr std::size_t kMaxHouseParts = 400;
 constexpr std::size_t kMaxHouseTriangles = 9000;
 
+// Parts, and triangles of the primitives: library meshes have a triangle budget of their own
+// (house_library.h).
 struct Cost {
   std::size_t parts = 0, triangles = 0;
   void add(const SceneObject& o) {
     std::vector<WorldTriangle> scratch;
-    for (const Part& p : o.parts) AppendWorldTriangles(p, o.class_id, 0, 16, &scratch);
+    for (const Part& p : o.parts) {
+      if (p.shape != ShapeType::kMesh) AppendWorldTriangles(p, o.class_id, 0, 16, &scratch);
+    }
     parts += o.parts.size();
     triangles += scratch.size();
   }

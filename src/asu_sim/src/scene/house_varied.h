@@ -1,5 +1,5 @@
 // Internal to the house generator: the varied style's whole-house steps (dimensions drawn per
-// house, screens on desks, procedural textures).
+// house, the budget, screens on desks, clutter on tops, procedural textures).
 #pragma once
 
 #include <vector>
@@ -13,11 +13,12 @@ namespace asu::sim::house {
 HouseConfig VariedDimensions(const HouseConfig& config, Rng* rng);
 
 // Drops the last-placed pieces (the extras come last) while the house, structure included, has
-// more than 400 parts or 9000 triangles: main furniture is not budgeted by house_furnish.cpp,
-// and varied pieces have more parts than classic ones.
+// more than 400 parts or 9000 triangles of primitives (library meshes have their own budget,
+// house_library.h): main furniture is not budgeted by house_furnish.cpp, and varied pieces have
+// more parts than classic ones.
 void TrimToBudget(const std::vector<SceneObject>& structure, Furnishing* furnishing);
 
-// A screen (class television: NYU40 labels monitors as televisions) on the back of some desks,
+// A screen (class television, our catalog's nearest class to a monitor) on the back of some desks,
 // as an object of its own that stands on the desk (support_of), while the house stays within
 // the renderer's part and triangle budget. A desk's first part is its top (MakeDesk builds it so).
 void AddDeskScreens(const std::vector<SceneObject>& structure, Furnishing* furnishing, Rng* rng);
