@@ -59,6 +59,9 @@ struct HouseConfig {
 // doorways, a lintel above each), one floor and one ceiling box per room, one door (open leaf +
 // handle) per doorway, then the furniture, no piece resting on another. scene->rooms holds the
 // room interiors (wall face to wall face), rooms[0] being the living room, where start_pose is.
+// The varied style adds wall objects for columns after the runs (windows are parts of their
+// run), has no door object for a doorway without a leaf, and puts desk screens (class
+// television) on desks; its clutter is made of parts of the piece it stands on.
 // Fails (naming the field) on an invalid config, or when no layout satisfies it.
 Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene);
 
