@@ -61,6 +61,15 @@ int main(int argc, char** argv) {
         summary.last.num_blocks, summary.last.target_voxels, summary.snapshots_written,
         summary.snapshots_skipped, summary.seconds, summary.scene_seconds, summary.render_seconds,
         summary.integrate_seconds, summary.write_seconds);
+    const asu::sim::KinectArtifactsStats& d = summary.dropouts;
+    if (d.valid_in > 0) {
+      const double pct = 100.0 / static_cast<double>(d.valid_in);
+      std::printf(
+          "  kinect_v1 dropped %.1f %% of the returns: shadow %.1f, edge %.1f, glancing %.1f, "
+          "dark %.1f, speckle %.1f\n",
+          pct * d.dropped(), pct * d.shadow, pct * d.edge, pct * d.glancing, pct * d.dark,
+          pct * d.speckle);
+    }
     std::fflush(stdout);
   }
   std::printf("done: %zu seeds, %zu snapshots written, %zu skipped, %.1f s, in %s/%s\n",

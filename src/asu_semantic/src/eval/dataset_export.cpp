@@ -346,7 +346,17 @@ Status ExportWithLibrary(const DatasetExportConfig& config, std::uint32_t seed,
     }
     Stopwatch step;
     renderer.render(T_map_optical, &frame);
-    if (kinect) kinect->apply(render_config.camera, &frame);
+    if (kinect) {
+      kinect->apply(render_config.camera, &frame);
+      const sim::KinectArtifactsStats& k = kinect->lastStats();
+      sim::KinectArtifactsStats& sum = summary->dropouts;
+      sum.valid_in += k.valid_in;
+      sum.shadow += k.shadow;
+      sum.edge += k.edge;
+      sum.glancing += k.glancing;
+      sum.dark += k.dark;
+      sum.speckle += k.speckle;
+    }
     const Isometry3d T_map_fused = pose_error.next(T_map_optical);
     summary->render_seconds += step.elapsedMs() / 1000.0;
     step.restart();

@@ -60,38 +60,59 @@ void MarkShadow(const PinholeCamera& camera, const KinectArtifactsConfig& config
   }
 }
 
-// Edge band: pixels at a 4-neighbour disparity jump, grown by (width - 1) px (a square).
-void MarkEdgeBand(int w, int h, const float* disparity_px, float jump_px, int width_px,
-                  std::uint8_t* band, std::uint8_t* tmp) {
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  std::fill(band, band + n, 0);
+// Disparity jumps between 4-neighbours: right[i] between i and i + 1, down[i] between i and
+// i + w; 0 past the image border. |a - b| > jump is false for inf - inf (NaN): two holes side
+// by side make no edge.
+void MarkJumps(int w, int h, const float* disparity_px, float jump_px, std::uint8_t* right,
+               std::uint8_t* down) {
   for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      const float d = disparity_px[i];
-      // |a - b| > jump is false for inf - inf (NaN): two holes side by side make no edge.
-      if (u + 1 < w && std::abs(d - disparity_px[i + 1]) > jump_px) band[i] = band[i + 1] = 1;
-      if (v + 1 < h && std::abs(d - disparity_px[i + w]) > jump_px) band[i] = band[i + w] = 1;
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    const float* d = disparity_px + row;
+    for (int u = 0; u + 1 < w; ++u) right[row + u] = std::abs(d[u] - d[u + 1]) > jump_px;
+    right[row + w - 1] = 0;
+    if (v + 1 < h) {
+      for (int u = 0; u < w; ++u) down[row + u] = std::abs(d[u] - d[u + w]) > jump_px;
+    } else {
+      std::fill(down + row, down + row + w, 0);
+    }
+  }
+}
+
+// Edge band: the pixels on either side of a jump, grown by (width - 1) px (a square).
+void MarkEdgeBand(int w, int h, const std::uint8_t* right, const std::uint8_t* down,
+                  int width_px, std::uint8_t* band, std::uint8_t* tmp) {
+  for (int v = 0; v < h; ++v) {
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    for (int u = 0; u < w; ++u) band[row + u] = right[row + u] | down[row + u];
+    for (int u = 1; u < w; ++u) band[row + u] |= right[row + u - 1];
+    if (v > 0) {
+      for (int u = 0; u < w; ++u) band[row + u] |= down[row - w + u];
     }
   }
   const int r = width_px - 1;
   if (r <= 0) return;
-  for (int v = 0; v < h; ++v) {  // rows into tmp
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::copy(band, band + n, tmp);
+  for (int v = 0; v < h; ++v) {  // along the rows into tmp
     const std::uint8_t* in = band + static_cast<std::size_t>(v) * w;
     std::uint8_t* out = tmp + static_cast<std::size_t>(v) * w;
-    for (int u = 0; u < w; ++u) {
-      std::uint8_t m = 0;
-      for (int k = std::max(0, u - r); k <= std::min(w - 1, u + r) && !m; ++k) m = in[k];
-      out[u] = m;
+    for (int k = 1; k <= r && k < w; ++k) {
+      for (int u = k; u < w; ++u) out[u] |= in[u - k];
+      for (int u = 0; u + k < w; ++u) out[u] |= in[u + k];
     }
   }
-  for (int v = 0; v < h; ++v) {  // columns back into band
-    for (int u = 0; u < w; ++u) {
-      std::uint8_t m = 0;
-      for (int k = std::max(0, v - r); k <= std::min(h - 1, v + r) && !m; ++k) {
-        m = tmp[static_cast<std::size_t>(k) * w + u];
+  std::copy(tmp, tmp + n, band);
+  for (int v = 0; v < h; ++v) {  // along the columns back into band
+    std::uint8_t* out = band + static_cast<std::size_t>(v) * w;
+    for (int k = 1; k <= r; ++k) {
+      if (v - k >= 0) {
+        const std::uint8_t* in = tmp + static_cast<std::size_t>(v - k) * w;
+        for (int u = 0; u < w; ++u) out[u] |= in[u];
       }
-      band[static_cast<std::size_t>(v) * w + u] = m;
+      if (v + k < h) {
+        const std::uint8_t* in = tmp + static_cast<std::size_t>(v + k) * w;
+        for (int u = 0; u < w; ++u) out[u] |= in[u];
+      }
     }
   }
 }
@@ -158,17 +179,20 @@ void KinectArtifacts::apply(const PinholeCamera& camera, float* depth_m, const s
   const std::size_t n = static_cast<std::size_t>(w) * h;
   stats_ = KinectArtifactsStats();
   reason_.assign(n, kKept);
-  // scratch: disparity (4 bytes per pixel), edge band, dilation buffer.
-  scratch_.resize(6 * n);
+  // scratch: disparity (4 bytes per pixel), jumps right and down, edge band, dilation buffer.
+  scratch_.resize(8 * n);
   float* disparity = reinterpret_cast<float*>(scratch_.data());
-  std::uint8_t* band = scratch_.data() + 4 * n;
+  std::uint8_t* right = scratch_.data() + 4 * n;
+  std::uint8_t* down = right + n;
+  std::uint8_t* band = down + n;
   std::uint8_t* tmp = band + n;
 
   ComputeDisparity(config_, depth_m, n, disparity);
   if (config_.projector_shadow) MarkShadow(camera, config_, depth_m, disparity, reason_.data());
   const float jump_px = static_cast<float>(config_.edge_disparity_jump_px);
+  MarkJumps(w, h, disparity, jump_px, right, down);
   if (config_.edge_width_px > 0) {
-    MarkEdgeBand(w, h, disparity, jump_px, config_.edge_width_px, band, tmp);
+    MarkEdgeBand(w, h, right, down, config_.edge_width_px, band, tmp);
   } else {
     std::fill(band, band + n, 0);
   }
@@ -189,10 +213,6 @@ void KinectArtifacts::apply(const PinholeCamera& camera, float* depth_m, const s
   column_x_.resize(w);
   for (int u = 0; u < w; ++u) column_x_[u] = (static_cast<float>(u) - cx) / fx;
 
-  // A neighbour counts for the normal when it is a return on the same surface (no edge between).
-  auto same_surface = [&](std::size_t i, std::size_t j) {
-    return IsReturn(depth_m[j]) && std::abs(disparity[i] - disparity[j]) <= jump_px;
-  };
   std::uint64_t bits = 0;
   for (int v = 0; v < h; ++v) {
     const float y = (static_cast<float>(v) - cy) / fy;  // normalised image coordinates
@@ -211,10 +231,11 @@ void KinectArtifacts::apply(const PinholeCamera& camera, float* depth_m, const s
         // The incidence angle. With P = z (x, y, 1) and gu = fx dz/du, gv = fy dz/dv (central
         // differences where both neighbours are on this surface, else one-sided), the normal
         // is n = (-gu, -gv, x gu + y gv + z), and n . (x, y, 1) = z exactly.
-        const std::size_t l = u > 0 && same_surface(i, i - 1) ? i - 1 : i;
-        const std::size_t r = u + 1 < w && same_surface(i, i + 1) ? i + 1 : i;
-        const std::size_t t = v > 0 && same_surface(i, i - w) ? i - w : i;
-        const std::size_t b = v + 1 < h && same_surface(i, i + w) ? i + w : i;
+        // A neighbour counts when it is a return on the same surface (no jump between).
+        const std::size_t l = u > 0 && !right[i - 1] && IsReturn(depth_m[i - 1]) ? i - 1 : i;
+        const std::size_t r = u + 1 < w && !right[i] && IsReturn(depth_m[i + 1]) ? i + 1 : i;
+        const std::size_t t = v > 0 && !down[i - wz] && IsReturn(depth_m[i - wz]) ? i - wz : i;
+        const std::size_t b = v + 1 < h && !down[i] && IsReturn(depth_m[i + wz]) ? i + wz : i;
         if (l != r && t != b) {
           const float x = column_x_[u];
           // r - l is 1 or 2 pixels, (b - t) / w too.

@@ -130,6 +130,7 @@ struct SceneExportSummary {
   int snapshots_written = 0;
   int snapshots_skipped = 0;   // found complete already
   SnapshotStats last;          // the last snapshot written (empty when none was)
+  sim::KinectArtifactsStats dropouts;  // kinect_v1: summed over the frames rendered
   double seconds = 0.0;        // wall time, of which:
   double scene_seconds = 0.0;  //   house, survey and ground truth
   double render_seconds = 0.0;
