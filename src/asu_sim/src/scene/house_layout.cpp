@@ -1,7 +1,7 @@
 // Room layout: a rectangular footprint cut recursively into rooms (every cut runs across the
 // longer side of a piece and shares its rooms between the two halves), scaled so that the rooms'
 // interior area is the wanted floor area, then joined by doorways along a random spanning tree of
-// shared walls.
+// shared walls (in the varied style some wider, some without a leaf, some open-plan openings).
 #include <algorithm>
 #include <cmath>
 #include <numeric>

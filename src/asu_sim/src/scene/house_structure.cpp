@@ -2,7 +2,9 @@
 // object per continuous run; each run is cut into boxes around its doorways with a lintel above
 // each opening. Box ends are trimmed or extended by half a wall thickness so that walls meet
 // without overlapping: a run stops at the face of a wall it butts against, and at an L corner the
-// wall running along x covers the corner square.
+// wall running along x covers the corner square. The varied style also cuts windows into the
+// outer runs, adds columns, leaves some doorways without a leaf, and lets the lintel of a wide
+// opening go (house_openings.cpp).
 #include <algorithm>
 #include <cmath>
 #include <map>
