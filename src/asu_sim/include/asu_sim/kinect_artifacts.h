@@ -7,7 +7,8 @@
 // their spacing grows with z^2 (2.9 mm at 1 m, 4.6 cm at 4 m). Returns go missing
 //   - in the projector's shadow: the projector sits baseline_m to the camera's right (+x), so a
 //     background strip left of every foreground edge, f * b * (1/z_near - 1/z_far) px wide, gets
-//     no pattern (an exact per-row occlusion test in projector coordinates, not a guess);
+//     no pattern (an exact per-row occlusion test in projector coordinates; pixels too near to
+//     have a depth cast no shadow);
 //   - at depth edges: the correlation window straddles two surfaces; pixels within edge_width_px
 //     of a disparity jump larger than edge_disparity_jump_px drop with probability edge_dropout;
 //   - on glancing surfaces: the pattern smears; the incidence angle comes from the depth image's
@@ -81,7 +82,8 @@ class KinectArtifacts {
   KinectArtifactsStats stats_;
   std::vector<std::uint8_t> reason_;  // per pixel: 0 kept, else the dropout rule (reused)
   std::vector<std::uint8_t> scratch_;
-  std::vector<float> column_x_;  // normalised image x of each column
+  std::vector<float> disparity_;  // per pixel (px)
+  std::vector<float> column_x_;   // normalised image x of each column
 };
 
 // The nearest depth the sensor can report for z_m > 0 (config's disparity steps); z_m itself when

@@ -5,7 +5,6 @@
 #include <limits>
 #include <utility>
 
-
 #include "asu_sim/depth_noise.h"
 #include "splitmix64.h"
 
@@ -179,10 +178,11 @@ void KinectArtifacts::apply(const PinholeCamera& camera, float* depth_m, const s
   const std::size_t n = static_cast<std::size_t>(w) * h;
   stats_ = KinectArtifactsStats();
   reason_.assign(n, kKept);
-  // scratch: disparity (4 bytes per pixel), jumps right and down, edge band, dilation buffer.
-  scratch_.resize(8 * n);
-  float* disparity = reinterpret_cast<float*>(scratch_.data());
-  std::uint8_t* right = scratch_.data() + 4 * n;
+  disparity_.resize(n);
+  float* disparity = disparity_.data();
+  // scratch: jumps right and down, edge band, dilation buffer.
+  scratch_.resize(4 * n);
+  std::uint8_t* right = scratch_.data();
   std::uint8_t* down = right + n;
   std::uint8_t* band = down + n;
   std::uint8_t* tmp = band + n;
