@@ -91,6 +91,23 @@ void AddWindowParts(int axis, double line_m, double thickness_m, double wall_hei
                             w.bottom_m + bar, w.top_m - bar, GlassColour(rng)));
 }
 
+Part RugPart(const Eigen::AlignedBox2d& interior_m, Rng* rng) {
+  const Eigen::Vector2d room = interior_m.sizes();
+  const Eigen::Vector2d size(Uniform(rng, 0.3, 0.7) * room.x(), Uniform(rng, 0.3, 0.7) * room.y());
+  const Eigen::Vector2d free = room - size;
+  const Eigen::Vector2d lo(interior_m.min().x() + Uniform(rng, 0.0, 1.0) * free.x(),
+                           interior_m.min().y() + Uniform(rng, 0.0, 1.0) * free.y());
+  Part rug = SlabPart(Eigen::AlignedBox2d(lo, lo + size), 0.0, 0.008, WideColour(rng));
+  const int pattern = UniformInt(rng, 0, 3);  // none, stripes, checker, noise
+  if (pattern > 0) {
+    rug.texture.pattern = static_cast<TexturePattern>(pattern);
+    rug.texture.scale_m = Uniform(rng, 0.03, 0.3);
+    rug.texture.axis = UniformInt(rng, 0, 1);
+    rug.texture.rgb2 = WideColour(rng);
+  }
+  return rug;
+}
+
 void AddColumns(const HouseConfig& config, const HouseLayout& layout, Rng* rng,
                 std::vector<SceneObject>* objects, std::vector<std::vector<Footprint>>* keep_out) {
   int columns = 0;

@@ -33,6 +33,10 @@ std::vector<Opening> PlanWindows(const HouseConfig& config, const HouseLayout& l
 void AddWindowParts(int axis, double line_m, double thickness_m, double wall_height_m,
                     const Opening& w, const Rgb& wall_rgb, Rng* rng, std::vector<Part>* parts);
 
+// A rug (part of the floor, class floor: the robot drives over it) lying somewhere in the room
+// interior, in a wide colour, often patterned.
+Part RugPart(const Eigen::AlignedBox2d& interior_m, Rng* rng);
+
 // Free-standing columns (boxes or cylinders, class wall, floor to ceiling) in some of the rooms
 // at least 3.6 m wide, 1 m or more from every wall and clear of the doorway zones; each column's
 // footprint joins its room's keep-out list.

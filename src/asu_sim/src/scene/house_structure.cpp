@@ -199,6 +199,7 @@ Structure BuildStructure(const HouseConfig& config, const HouseLayout& layout, R
     const Rgb floor_rgb = r.type == RoomType::kKitchen ? PickColour(rng, tiles, 6)
                                                        : PickColour(rng, WoodPalette(), 8);
     floor.parts.push_back(SlabPart(r.centreline_m, -kFloorThicknessM, 0.0, floor_rgb));
+    if (rng->varied() && Chance(rng, 0.35)) floor.parts.push_back(RugPart(r.interior_m, rng));
     s.objects.push_back(floor);
   }
   if (config.with_ceiling) {
