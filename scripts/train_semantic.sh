@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Trains the semantic network from scratch, reproducibly (src/asu_semantic/training/):
 #   1. renders and fuses the training and validation houses of training/splits.json with
-#      asu_semantic_dataset (partial volumes along survey trajectories, with ground-truth targets),
+#      asu_semantic_dataset (partial volumes along survey trajectories, with ground-truth targets;
+#      varied and classic houses, furniture of the model library in ../shared/models, the Kinect v1
+#      sensor with its missing returns and a drifting localisation error),
 #   2. trains SemNet with PyTorch on the CPU (seeded),
 #   3. exports ONNX and accepts it only if OpenCV DNN reproduces torch (export.py).
 #   scripts/train_semantic.sh [--out DIR] [--data DIR] [--epochs N] [--seed N] [--install]
@@ -51,6 +53,9 @@ if [[ -n "$SHARD" ]]; then
   fi
   SHARD_I=${BASH_REMATCH[1]} SHARD_N=${BASH_REMATCH[2]}
 fi
+if [[ -n "$SHARD" ]] && ((INSTALL)); then
+  echo "train_semantic.sh: --install is refused with --shard (a shard does not train)" >&2; exit 2
+fi
 case "$DEVICE" in auto|cpu|cuda) ;; *)
   echo "train_semantic.sh: --device must be auto, cpu or cuda, not '$DEVICE'" >&2; exit 2 ;;
 esac
@@ -68,9 +73,28 @@ split_field() {  # split_field SPLIT KEY
 }
 mkdir -p "$OUT" "$DATA"
 
-# make_split SPLIT SEEDS FRAMES SNAPSHOTS: the seed ranges are split over $JOBS processes.
+# The furniture model library (training/splits.json "models"): training houses use its "train"
+# models, validation houses all of them. Without the folder the full pipeline stops (the shipped
+# model cannot be reproduced without it); --smoke trains without it and says so.
+LIBRARY="$ROOT/../shared/models/$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['models']['library'])" "$PKG/training/splits.json")"
+HELDOUT=$(/usr/bin/python3 -c "import json,sys; print(','.join(json.load(open(sys.argv[1]))['models']['heldout']))" "$PKG/training/splits.json")
+TRAIN_LIB=() VAL_LIB=()
+if [[ -d "$LIBRARY" ]]; then
+  TRAIN_LIB=(--model-library "$LIBRARY" --library-exclude "$HELDOUT")
+  VAL_LIB=(--model-library "$LIBRARY")
+elif ((SMOKE)); then
+  echo "train_semantic.sh: no model library at $LIBRARY: the smoke run trains without it"
+else
+  echo "train_semantic.sh: the model library $LIBRARY (training/splits.json models.library) is missing" >&2
+  exit 1
+fi
+
+# make_split SPLIT SEEDS FRAMES SNAPSHOTS [DATASET OPTIONS...]: the seeds are split over $JOBS
+# processes; the options go to every asu_semantic_dataset call (house style, model library).
 make_split() {
   local split="$1" seeds="$2" frames="$3" snaps="$4"
+  shift 4
+  local extra=("$@")
   local all
   all=$(/usr/bin/python3 -c "
 import sys
@@ -86,7 +110,7 @@ print(' '.join(s for k, s in enumerate(out) if k % n == i - 1))" "$seeds" "$SHAR
     mine=$(echo "$all" | tr ' ' '\n' | awk -v j="$j" -v n="$JOBS" 'NR % n == j' | paste -sd, -)
     [[ -z "$mine" ]] && continue
     "$DATASET" --seeds "$mine" --split "$split" --out "$DATA" --frames "$frames" \
-      --snapshots "$snaps" > "$OUT/dataset_${split}_$j.log" 2>&1 &
+      --snapshots "$snaps" "${extra[@]}" >> "$OUT/dataset_${split}_$j.log" 2>&1 &
     pids+=($!)
   done
   local failed=0
@@ -101,12 +125,16 @@ print(' '.join(s for k, s in enumerate(out) if k % n == i - 1))" "$seeds" "$SHAR
 
 if ((SMOKE)); then
   FRAMES=$(split_field smoke frames); SNAPS=$(split_field smoke snapshots)
-  make_split train "$(split_field smoke train_seeds)" "$FRAMES" "$SNAPS"
-  make_split val "$(split_field smoke val_seeds)" "$FRAMES" "$SNAPS"
+  make_split train "$(split_field smoke train_seeds)" "$FRAMES" "$SNAPS" "${TRAIN_LIB[@]}"
+  make_split train "$(split_field smoke classic_seeds)" "$FRAMES" "$SNAPS" --house-style classic
+  make_split val "$(split_field smoke val_seeds)" "$FRAMES" "$SNAPS" "${VAL_LIB[@]}"
   TRAIN_ARGS=(--epochs 1 --blocks-per-snapshot 12 --val-blocks-per-snapshot 8 --batch 8)
 else
-  make_split train "$(split_field train seeds)" "$(split_field train frames)" "$(split_field train snapshots)"
-  make_split val "$(split_field val seeds)" "$(split_field val frames)" "$(split_field val snapshots)"
+  FRAMES=$(split_field train frames); SNAPS=$(split_field train snapshots)
+  make_split train "$(split_field train seeds)" "$FRAMES" "$SNAPS" "${TRAIN_LIB[@]}"
+  make_split train "$(split_field train classic_seeds)" "$FRAMES" "$SNAPS" --house-style classic
+  make_split val "$(split_field val seeds)" "$(split_field val frames)" "$(split_field val snapshots)" \
+    "${VAL_LIB[@]}"
   TRAIN_ARGS=(--epochs "$EPOCHS")
 fi
 if [[ -n "$SHARD" ]]; then
