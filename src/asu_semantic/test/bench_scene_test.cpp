@@ -27,6 +27,14 @@ TEST(BenchScene, HouseEqualsTheDatasetToolsScene) {
   config.split = "test";
   config.frames = 12;
   config.snapshot_frames = {12};
+  // The benchmark's test houses are surveyed as before the realistic training sensor: classic
+  // houses, the Gaussian depth noise and true poses; the dataset tool made them so with these.
+  config.house_style = sim::HouseStyle::kClassic;
+  config.noise = sim::DepthNoiseConfig();
+  config.pose_error.translation_sigma_m = 0.0;
+  config.pose_error.vertical_sigma_m = 0.0;
+  config.pose_error.yaw_sigma_deg = 0.0;
+  config.pose_error.roll_pitch_sigma_deg = 0.0;
   const std::uint32_t seed = 3000;
   SceneExportSummary summary;
   const Status exported = ExportSceneSnapshots(config, seed, &summary);
