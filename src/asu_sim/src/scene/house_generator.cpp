@@ -223,7 +223,10 @@ Status GenerateHouse(const HouseConfig& config, std::uint32_t seed, Scene* scene
       if (furnishing.support_of[i] == victim) keep[i] = false;
     }
   }
-  if (rng.varied()) house::AddTextures(&out.objects, &rng);
+  if (rng.varied()) {
+    house::AddTextures(&out.objects, &rng);
+    house::AddWallPictures(out.rooms, out.wall_height_m, &out.objects, &rng);
+  }
 
   for (std::size_t i = 0; i < out.objects.size(); ++i) {
     SceneObject& o = out.objects[i];

@@ -14,11 +14,8 @@ namespace asu::sim::house {
 
 namespace {
 
-// house_furnish.cpp spends up to this budget (structure included) on furniture extras; screens
-// stay within it too.
-constexpr std::size_t kHousePartBudget = 360;
-constexpr std::size_t kHouseTriangleBudget = 7000;
-// The hard limits of a varied house.
+// The limits of a varied house (house_furnish.cpp stops its extras at 360 parts and 7000
+// triangles; the trim, screens, clutter and pictures keep within these).
 constexpr std::size_t kMaxHouseParts = 400;
 constexpr std::size_t kMaxHouseTriangles = 9000;
 
@@ -44,7 +41,7 @@ Cost HouseCost(const std::vector<SceneObject>& structure, const Furnishing& furn
 }
 
 bool WithinBudget(const Cost& c) {
-  return c.parts <= kHousePartBudget && c.triangles <= kHouseTriangleBudget;
+  return c.parts <= kMaxHouseParts && c.triangles <= kMaxHouseTriangles;
 }
 
 // The highest upright box or cylinder top of the object between 0.3 and 1.3 m, at least 0.1 m^2
@@ -102,8 +99,7 @@ HouseConfig VariedDimensions(const HouseConfig& config, Rng* rng) {
 
 void TrimToBudget(const std::vector<SceneObject>& structure, Furnishing* furnishing) {
   Cost cost = HouseCost(structure, *furnishing);
-  while (!furnishing->objects.empty() &&
-         (cost.parts > kMaxHouseParts || cost.triangles > kMaxHouseTriangles)) {
+  while (!furnishing->objects.empty() && !WithinBudget(cost)) {
     Cost last;
     last.add(furnishing->objects.back());
     cost.parts -= last.parts;
@@ -184,6 +180,81 @@ void AddSurfaceClutter(const std::vector<SceneObject>& structure, Furnishing* fu
     if (!WithinBudget(after)) continue;
     cost = after;
     o.parts.insert(o.parts.end(), clutter.parts.begin(), clutter.parts.end());
+  }
+}
+
+void AddWallPictures(const std::vector<Room>& rooms, double wall_height_m,
+                     std::vector<SceneObject>* objects, Rng* rng) {
+  Cost cost;
+  std::vector<Eigen::AlignedBox3d> furniture;  // bounds of everything standing in the rooms
+  for (const SceneObject& o : *objects) {
+    cost.add(o);
+    const SemanticClass c = static_cast<SemanticClass>(o.class_id);
+    if (c == SemanticClass::kWall || c == SemanticClass::kFloor || c == SemanticClass::kCeiling) {
+      continue;
+    }
+    for (const Part& p : o.parts) furniture.push_back(PartBounds(p));
+  }
+  auto in_a_room = [&](const Eigen::Vector2d& q) {
+    for (const Room& r : rooms) {
+      if ((q.array() > r.min_m.array()).all() && (q.array() < r.max_m.array()).all()) return true;
+    }
+    return false;
+  };
+  for (SceneObject& wall : *objects) {
+    if (wall.class_id != ToId(SemanticClass::kWall)) continue;
+    const std::size_t boxes = wall.parts.size();
+    for (std::size_t k = 0; k < boxes; ++k) {
+      const Eigen::AlignedBox3d b = PartBounds(wall.parts[k]);
+      const Vector3d size = b.sizes();
+      const int along = size.x() >= size.y() ? 0 : 1, across = 1 - along;
+      if (b.min().z() > 1e-6 || b.max().z() < wall_height_m - 1e-6 || size[along] < 1.0 ||
+          size[along] < 3.0 * size[across] || !Chance(rng, 0.3)) {
+        continue;
+      }
+      const double w = Uniform(rng, 0.3, std::min(1.4, size[along] - 0.4));
+      const double h = Uniform(rng, 0.25, 0.9);
+      const double z0 = Uniform(rng, 1.25, std::max(1.25, std::min(1.7, wall_height_m - 0.2 - h)));
+      if (z0 + h > wall_height_m - 0.15) continue;
+      const double depth = Uniform(rng, 0.025, 0.04);
+      const int side = Chance(rng, 0.5) ? 1 : -1;
+      const double face = side > 0 ? b.max()[across] : b.min()[across];
+      const double mid = b.center()[along] + Uniform(rng, -0.5, 0.5) * (size[along] - w - 0.4);
+      Eigen::Vector2d probe;
+      probe[along] = mid;
+      probe[across] = face + side * 0.3;
+      if (!in_a_room(probe)) continue;
+      Eigen::AlignedBox3d area;
+      Vector3d lo, hi;
+      lo[along] = mid - 0.5 * w - 0.05, hi[along] = mid + 0.5 * w + 0.05;
+      lo[across] = std::min(face, face + side * (depth + 0.05));
+      hi[across] = std::max(face, face + side * (depth + 0.05));
+      lo.z() = z0 - 0.05, hi.z() = z0 + h + 0.05;
+      area = Eigen::AlignedBox3d(lo, hi);
+      bool clear = true;
+      for (const Eigen::AlignedBox3d& f : furniture) clear = clear && !f.intersects(area);
+      if (!clear) continue;
+      auto slab = [&](double inset, double d, const Rgb& rgb) {
+        Vector3d centre, extent;
+        centre[along] = mid, extent[along] = w - 2 * inset;
+        centre[across] = face + side * 0.5 * d, extent[across] = d;
+        centre.z() = z0 + 0.5 * h, extent.z() = h - 2 * inset;
+        return BoxPart(centre, extent, rgb);
+      };
+      SceneObject picture;
+      picture.parts.push_back(slab(0.0, depth - 0.005, WideColour(rng)));
+      Part canvas = slab(Uniform(rng, 0.02, 0.08), depth, WideColour(rng));
+      canvas.texture.pattern = Chance(rng, 0.5) ? TexturePattern::kNoise : TexturePattern::kStripes;
+      canvas.texture.scale_m = Uniform(rng, 0.02, 0.15);
+      canvas.texture.axis = Chance(rng, 0.5) ? along : 2;
+      canvas.texture.rgb2 = WideColour(rng);
+      picture.parts.push_back(canvas);
+      Cost after = cost;
+      after.add(picture);
+      if (!WithinBudget(after)) return;
+      cost = after;
+      wall.parts.insert(wall.parts.end(), picture.parts.begin(), picture.parts.end());
+    }
   }
 }
 

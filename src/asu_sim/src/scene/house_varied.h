@@ -34,4 +34,11 @@ void AddSurfaceClutter(const std::vector<SceneObject>& structure, Furnishing* fu
 // same pattern, its second colour a shade of that colour or a contrasting one.
 void AddTextures(std::vector<SceneObject>* objects, Rng* rng);
 
+// Pictures (a frame and a painted canvas, 2.5-4 cm deep, parts of the wall they hang on: our
+// catalog has no picture class) on some ground-standing wall boxes, on a face that looks into a
+// room, from 1.25 m up (above the robot) and clear of any piece standing in front, while the
+// house stays within the hard budget.
+void AddWallPictures(const std::vector<Room>& rooms, double wall_height_m,
+                     std::vector<SceneObject>* objects, Rng* rng);
+
 }  // namespace asu::sim::house

@@ -136,7 +136,7 @@ TEST(HouseStyle, VariedScenesRoundTripThroughSceneFiles) {
 TEST(HouseStyle, VariedHousesMeetTheirSpecification) {
   const HouseConfig config = Varied();
   std::set<long> heights_cm;
-  int windows = 0, columns = 0, doors = 0, openings = 0, wide_openings = 0, screens = 0;
+  int windows = 0, pictures = 0, columns = 0, doors = 0, openings = 0, wide_openings = 0, screens = 0;
   int textured = 0;
   std::set<ClassId> seen;
   for (int seed = 1; seed <= kVariedSeeds; ++seed) {
@@ -178,11 +178,25 @@ TEST(HouseStyle, VariedHousesMeetTheirSpecification) {
         }
         continue;
       }
+      std::set<long> centrelines;  // of the run's ground-standing boxes, across the run
+      for (const Part& p : o.parts) {
+        const Eigen::AlignedBox3d b = PartBounds(p);
+        const int axis = b.sizes().y() < b.sizes().x() ? 0 : 1;
+        if (b.min().z() < 0.1) centrelines.insert(std::lround(b.center()[1 - axis] * 1e6));
+      }
       for (const Part& p : o.parts) {
         const Eigen::AlignedBox3d b = PartBounds(p);
         const Vector3d size = b.sizes();
         if (b.min().z() > 0.2 && b.max().z() < h - 1e-6) {
-          ++windows;  // frames and panes: two parts per window
+          const int axis = size.y() < size.x() ? 0 : 1;
+          // Window frames and panes sit on the wall's centreline (two parts per window);
+          // pictures hang on a face, above the robot.
+          if (centrelines.count(std::lround(b.center()[1 - axis] * 1e6))) {
+            ++windows;
+          } else {
+            ++pictures;
+            EXPECT_GE(b.min().z(), 1.25 - 1e-9) << o.name;
+          }
           continue;
         }
         if (b.min().z() > 0.1) continue;  // a lintel or the wall above a window
@@ -216,8 +230,13 @@ TEST(HouseStyle, VariedHousesMeetTheirSpecification) {
     EXPECT_TRUE(grid.isFree({s.start_pose.x_m, s.start_pose.y_m}));
     EXPECT_TRUE(UnreachableRooms(s, grid).empty());
   }
+  std::printf("%d varied houses: %d window parts, %d picture parts, %d columns, %d doors for %d "
+              "openings (%d of 2 m or more), %d desk screens, %d textured parts\n",
+              kVariedSeeds, windows, pictures, columns, doors, openings, wide_openings, screens,
+              textured);
   EXPECT_GE(heights_cm.size(), 15u);  // spread over the range, not a few values
   EXPECT_GT(windows, 2 * kVariedSeeds);
+  EXPECT_GT(pictures, kVariedSeeds);
   EXPECT_GE(columns, 3);
   EXPECT_LT(doors, openings - 5);  // doorways without doors, and open-plan openings
   EXPECT_GE(wide_openings, 3);
