@@ -17,19 +17,22 @@ namespace {
 // The limits of a varied house (house_furnish.cpp stops its extras at 360 parts and 7000
 // triangles; the trim, screens, clutter and pictures keep within these).
 constexpr std::size_t kMaxHouseParts = 400;
-constexpr std::size_t kMaxHouseTriangles = 9000;
+constexpr std::size_t kMaxHouseTriangles = 9000;     // of primitives
+constexpr std::size_t kMaxHouseAllTriangles = 12000;  // with library meshes
 
-// Parts, and triangles of the primitives: library meshes have a triangle budget of their own
-// (house_library.h).
+// Parts, triangles of the primitives (library meshes have a budget of their own,
+// house_library.h), and all triangles.
 struct Cost {
-  std::size_t parts = 0, triangles = 0;
+  std::size_t parts = 0, triangles = 0, all_triangles = 0;
   void add(const SceneObject& o) {
     std::vector<WorldTriangle> scratch;
     for (const Part& p : o.parts) {
-      if (p.shape != ShapeType::kMesh) AppendWorldTriangles(p, o.class_id, 0, 16, &scratch);
+      const std::size_t before = scratch.size();
+      AppendWorldTriangles(p, o.class_id, 0, 16, &scratch);
+      if (p.shape != ShapeType::kMesh) triangles += scratch.size() - before;
     }
     parts += o.parts.size();
-    triangles += scratch.size();
+    all_triangles += scratch.size();
   }
 };
 
@@ -41,7 +44,8 @@ Cost HouseCost(const std::vector<SceneObject>& structure, const Furnishing& furn
 }
 
 bool WithinBudget(const Cost& c) {
-  return c.parts <= kMaxHouseParts && c.triangles <= kMaxHouseTriangles;
+  return c.parts <= kMaxHouseParts && c.triangles <= kMaxHouseTriangles &&
+         c.all_triangles <= kMaxHouseAllTriangles;
 }
 
 // The highest upright box or cylinder top of the object between 0.3 and 1.3 m, at least 0.1 m^2
@@ -104,6 +108,7 @@ void TrimToBudget(const std::vector<SceneObject>& structure, Furnishing* furnish
     last.add(furnishing->objects.back());
     cost.parts -= last.parts;
     cost.triangles -= last.triangles;
+    cost.all_triangles -= last.all_triangles;
     furnishing->objects.pop_back();
     furnishing->room_of.pop_back();
   }

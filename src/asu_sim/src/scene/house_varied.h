@@ -13,9 +13,9 @@ namespace asu::sim::house {
 HouseConfig VariedDimensions(const HouseConfig& config, Rng* rng);
 
 // Drops the last-placed pieces (the extras come last) while the house, structure included, has
-// more than 400 parts or 9000 triangles of primitives (library meshes have their own budget,
-// house_library.h): main furniture is not budgeted by house_furnish.cpp, and varied pieces have
-// more parts than classic ones.
+// more than 400 parts, 9000 triangles of primitives (library meshes have their own budget,
+// house_library.h) or 12000 triangles in all: main furniture is not budgeted by
+// house_furnish.cpp, and varied pieces have more parts than classic ones.
 void TrimToBudget(const std::vector<SceneObject>& structure, Furnishing* furnishing);
 
 // A screen (class television, our catalog's nearest class to a monitor) on the back of some desks,
