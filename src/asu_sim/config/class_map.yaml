@@ -54,8 +54,8 @@ rules:
   - {pattern: "*credenza*", class: cabinet}
   - {pattern: "*cabinet*", class: cabinet}
   - {pattern: "*cupboard*", class: cabinet}
-  - {pattern: "*dresser*", class: cabinet}
-  - {pattern: "*drawer*", class: cabinet}         # chest of drawers
+  - {pattern: "*dresser*", class: other_furniture}  # NYU40's dresser, a class this catalog lacks
+  - {pattern: "*drawer*", class: other_furniture}   # chest of drawers: a dresser
   - {pattern: "*wardrobe*", class: cabinet}
   - {pattern: "*closet*", class: cabinet}
   - {pattern: "*locker*", class: cabinet}

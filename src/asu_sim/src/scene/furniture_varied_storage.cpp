@@ -242,7 +242,7 @@ FurnitureModel VariedNightStand(Rng* rng) {
 FurnitureModel VariedWardrobe(Rng* rng) {
   const double w = Uniform(rng, 0.6, 2.2);
   const int doors = std::clamp(static_cast<int>(std::round(w / Uniform(rng, 0.4, 0.7))), 1, 4);
-  return Cabinet(rng, SemanticClass::kOtherFurniture, "wardrobe", w, Uniform(rng, 0.5, 0.66),
+  return Cabinet(rng, SemanticClass::kCabinet, "wardrobe", w, Uniform(rng, 0.5, 0.66),
                  Uniform(rng, 1.7, 2.2), doors, Chance(rng, 0.3) ? 1 : 0);
 }
 

@@ -223,7 +223,8 @@ FurnitureModel MakeNightStand(Rng* rng) {
 FurnitureModel MakeWardrobe(Rng* rng) {
   if (rng->varied()) return VariedWardrobe(rng);
   FurnitureModel m;
-  m.semantic_class = SemanticClass::kOtherFurniture;
+  // A cabinet, as the class map and Gazebo model libraries (PAL closet, wardrobe) name it.
+  m.semantic_class = SemanticClass::kCabinet;
   m.kind = "wardrobe";
   const double w = Uniform(rng, 0.8, 2.0), d = Uniform(rng, 0.55, 0.65), h = Uniform(rng, 1.9, 2.2);
   const Rgb body =
@@ -245,6 +246,7 @@ FurnitureModel MakeWardrobe(Rng* rng) {
 FurnitureModel MakeDresser(Rng* rng) {
   if (rng->varied()) return VariedDresser(rng);
   FurnitureModel m;
+  // NYU40 has a class of its own for dressers, which this catalog lacks (the class map agrees).
   m.semantic_class = SemanticClass::kOtherFurniture;
   m.kind = "dresser";
   const double w = Uniform(rng, 0.8, 1.4), d = Uniform(rng, 0.45, 0.5), h = Uniform(rng, 0.8, 1.0);

@@ -36,7 +36,7 @@ std::vector<Builder> Builders() {
       {"floor_lamp", SemanticClass::kLamp, [](Rng* r) { return MakeFloorLamp(r); }},
       {"plant", SemanticClass::kPlant, [](Rng* r) { return MakePlant(r); }},
       {"night_stand", SemanticClass::kNightStand, [](Rng* r) { return MakeNightStand(r); }},
-      {"wardrobe", SemanticClass::kOtherFurniture, [](Rng* r) { return MakeWardrobe(r); }},
+      {"wardrobe", SemanticClass::kCabinet, [](Rng* r) { return MakeWardrobe(r); }},
       {"dresser", SemanticClass::kOtherFurniture, [](Rng* r) { return MakeDresser(r); }},
   };
 }

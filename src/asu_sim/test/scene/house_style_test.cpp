@@ -86,11 +86,14 @@ TEST(HouseStyle, NamesRoundTripAndUnknownNamesFail) {
 
 // The fingerprints of the classic houses before the style switch existed (checked then against
 // scene files written by the previous generator, byte for byte): benchmarks and tests rely on them.
+// Since wardrobes are labelled cabinet (as the class map and the PAL models name them), seeds 1,
+// 42 and 99, which have one, print other values (before: 3708960262095919492,
+// 6426293429635331461, 14149842856754014265); their geometry and colours are unchanged.
 TEST(HouseStyle, ClassicHousesAreUnchanged) {
-  const std::map<std::uint32_t, std::uint64_t> expected = {{1, 3708960262095919492ull},
+  const std::map<std::uint32_t, std::uint64_t> expected = {{1, 5340914691628169637ull},
                                                            {2, 13608531201090131217ull},
-                                                           {42, 6426293429635331461ull},
-                                                           {99, 14149842856754014265ull}};
+                                                           {42, 14353290570386774655ull},
+                                                           {99, 14565023514877848010ull}};
   for (const auto& [seed, fingerprint] : expected) {
     const Scene s = Generate(seed, HouseConfig());
     EXPECT_EQ(Fingerprint(s), fingerprint) << "seed " << seed;

@@ -208,7 +208,7 @@ TEST(ShippedClassMapTest, ClassifiesCommonFurnitureNames) {
       // Storage.
       {"refrigerator", C::kCabinet}, {"Refrigerator_01", C::kCabinet}, {"fridge", C::kCabinet},
       {"wardrobe_2", C::kCabinet}, {"Wardrobe_01", C::kCabinet}, {"closet_door", C::kCabinet},
-      {"dresser", C::kCabinet}, {"chest_of_drawers", C::kCabinet},
+      {"dresser", C::kOtherFurniture}, {"chest_of_drawers", C::kOtherFurniture},
       {"KitchenCabinet_01", C::kCabinet}, {"TVCabinet_01", C::kCabinet},
       {"tv_stand", C::kCabinet}, {"kitchen_counter", C::kCabinet},
       {"CookingBench_01", C::kCabinet},
