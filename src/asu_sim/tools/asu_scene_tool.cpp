@@ -167,8 +167,8 @@ bool IsWorldPath(const std::string& path) {
   return false;
 }
 
-// A Gazebo world with its whole load report (LoadSceneFromRequest keeps only loaded and skipped
-// lines). The report is printed to stderr whether or not the load succeeds.
+// A Gazebo world with its whole load report (LoadSceneFromRequest gives its lines, not the
+// structured report). The report is printed to stderr whether or not the load succeeds.
 Status LoadWorldWithReport(const Args& args, Scene* scene, WorldLoadReport* report,
                            std::vector<std::string>* lines) {
   const std::string map_path = args.has("class-map") ? args.get("class-map") : DefaultClassMapPath();
@@ -286,6 +286,12 @@ int GroundTruth(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "-h" || std::string(argv[i]) == "--help") {
+      std::cout << kUsage;
+      return 0;
+    }
+  }
   Args args;
   std::string error;
   if (!ParseArgs(argc, argv, &args, &error)) {

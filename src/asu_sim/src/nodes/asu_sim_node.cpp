@@ -25,7 +25,14 @@ int main(int argc, char** argv) {
     ROS_FATAL("asu_sim: parameter ~scene_file / ~seed: %s", s.message().c_str());
     return 1;
   }
-  for (const std::string& line : report) ROS_INFO("asu_sim: %s", line.c_str());
+  for (const std::string& line : report) {
+    // What Gazebo would tolerate (a missing include, a bad inertia) is loaded around, loudly.
+    if (line.rfind("warning: ", 0) == 0 || line.rfind("skipped: ", 0) == 0) {
+      ROS_WARN("asu_sim: %s", line.c_str());
+    } else {
+      ROS_INFO("asu_sim: %s", line.c_str());
+    }
+  }
   if (params.start_clearance_m > 0.0) {
     const auto& robot = params.sim.robot;
     if (asu::Status s = asu::sim::PlaceStartInTheOpen(params.start_clearance_m, robot.body_radius_m,

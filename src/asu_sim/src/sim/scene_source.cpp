@@ -48,6 +48,7 @@ Status LoadSceneFromRequest(const SceneRequest& request, Scene* scene,
                       " models, " + std::to_string(world_report.parts_loaded) + " parts");
     for (const std::string& f : world_report.fallbacks) report->push_back("fallback: " + f);
     for (const std::string& s : world_report.skipped) report->push_back("skipped: " + s);
+    for (const std::string& w : world_report.warnings) report->push_back("warning: " + w);
   } else if (EndsWith(request.path, ".yaml") || EndsWith(request.path, ".yml")) {
     if (Status s = LoadScene(request.path, &loaded); !s.ok()) return s;
     report->push_back("loaded scene " + request.path + ": " + std::to_string(loaded.objects.size()) + " objects");
