@@ -87,10 +87,11 @@ while true; do
   sleep 1
 done
 echo "player $status"
-# Labelling catches up: the semantic node has nothing pending and has updated since the end.
+# Labelling catches up: the semantic node publishes its status after every update; it is done
+# when it reports nothing pending, or publishes nothing for 5 s (no update left to run).
 for _ in $(seq 60); do
   pending="$(timeout 5 rostopic echo -n 1 /semantic/status/blocks_pending 2>/dev/null | head -1)" || true
-  [[ "$pending" == "0" ]] && break
+  [[ -z "$pending" || "$pending" == "0" ]] && break
   sleep 1
 done
 sleep 3  # one more update and a fresh semantic/cloud (every 2 s of sim time)

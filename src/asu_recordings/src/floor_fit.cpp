@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -116,8 +117,7 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   fit.points = static_cast<int>(s.points_world.size());
   const Vector3d up = s.up_sum_world.norm() > 1e-9 ? s.up_sum_world.normalized() : Vector3d::Zero();
   fit.T_map_world = Fallback(s, up);
-  const int needed = std::max(config.min_inliers,
-                              static_cast<int>(std::ceil(config.min_inlier_fraction * fit.points)));
+  int needed = config.min_inliers;
   if (s.frames == 0 || fit.points < needed) {
     std::ostringstream ss;
     ss << "no floor: " << fit.points << " points from " << s.frames << " posed frames, " << needed
@@ -128,8 +128,24 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   const double cos_max_tilt = std::cos(config.max_tilt_deg * kPi / 180.0);
   const double thr = config.inlier_distance_m;
   const auto& pts = s.points_world;
+  // Candidates are drawn from the points lower than every camera by min_camera_height_m along the
+  // prior: a horizontal camera sees mostly walls and ceiling, and a floor that is a tenth of the
+  // points would rarely give three floor points in a row.
+  double lowest_camera = std::numeric_limits<double>::infinity();
+  for (const Vector3d& c : s.camera_centres_world) lowest_camera = std::min(lowest_camera, up.dot(c));
+  std::vector<std::size_t> pool;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (up.dot(pts[i]) < lowest_camera - config.min_camera_height_m) pool.push_back(i);
+  }
+  needed = std::max(needed, static_cast<int>(std::ceil(config.min_inlier_fraction * pool.size())));
+  if (pool.size() < static_cast<std::size_t>(needed)) {
+    fit.message = "no floor: " + std::to_string(pool.size()) + " of " + std::to_string(fit.points) +
+                  " points lie below the cameras, " + std::to_string(needed) + " inliers needed";
+    return fit;
+  }
   std::mt19937 rng(config.seed);
-  std::uniform_int_distribution<std::size_t> pick(0, pts.size() - 1);
+  std::uniform_int_distribution<std::size_t> pick_pool(0, pool.size() - 1);
+  auto pick = [&](std::mt19937& r) { return pool[pick_pool(r)]; };
   Plane best;
   long best_score = -1;
   int plausible = 0;
@@ -183,7 +199,8 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   std::ostringstream ss;
   if (fit.inliers < needed) {
     ss << "no floor: the best plane has " << fit.inliers << " inliers of " << fit.points
-       << " points, " << needed << " needed (" << plausible << " plausible candidates)";
+       << " points (" << pool.size() << " below the cameras), " << needed << " needed ("
+       << plausible << " plausible candidates)";
     fit.message = ss.str();
     return fit;
   }

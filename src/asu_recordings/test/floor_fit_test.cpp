@@ -102,6 +102,26 @@ TEST(FloorFit, ToleratesDepthNoise) {
   ExpectFloorAtZeroAndNormalUp(fit, room);
 }
 
+// A robot-like camera: 1 m up, horizontal, in a closed 5 x 4 m room with a ceiling: the floor is
+// a small share of what it sees.
+TEST(FloorFit, HorizontalCamerasInAClosedRoom) {
+  const TiltedRoom room;
+  const std::vector<PlanePatch> scene = {
+      room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9),
+      room.plane(Vector3d::UnitZ(), Vector3d(0, 0, 2.6), 1e9),
+      room.plane(Vector3d::UnitX(), Vector3d(3, 0, 0), 1e9),
+      room.plane(Vector3d::UnitX(), Vector3d(-2, 0, 0), 1e9),
+      room.plane(Vector3d::UnitY(), Vector3d(0, 2, 0), 1e9),
+      room.plane(Vector3d::UnitY(), Vector3d(0, -2, 0), 1e9)};
+  const FloorSamples samples = Sample(scene, room,
+                                      {{{0, 0, 1.0}, {1, 0, 0}}, {{0.3, 0.2, 1.0}, {0, 1, 0}},
+                                       {{0.5, -0.5, 1.0}, {-1, 0.2, 0}}, {{0, 0, 1.0}, {0.3, -1, 0}}},
+                                      0.005);
+  const FloorFit fit = FitFloor(samples, SmallCameraConfig());
+  ExpectFloorAtZeroAndNormalUp(fit, room);
+  EXPECT_LT(fit.inliers, fit.points / 4) << "the floor should be a small share here";
+}
+
 TEST(FloorFit, SameSeedSameResult) {
   const TiltedRoom room;
   const std::vector<PlanePatch> scene = {room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9)};

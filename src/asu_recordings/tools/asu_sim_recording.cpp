@@ -1,5 +1,5 @@
 // asu_sim_recording --out DIR [--format tum|redwood|7scenes] [--seed N] [--frames N] [--area M2]
-// [--noise none|gaussian|kinect|kinect_v1]: writes a recording of a generated house in one of
+// [--noise none|gaussian|kinect|kinect_v1] [--pitch-deg DOWN (20)]: writes a recording of a generated house in one of
 // the dataset layouts, with known poses and labelled ground truth (see sim_sequence.h).
 #include <iostream>
 #include <string>
@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   asu::recordings::SimSequenceConfig config;
   const char* usage =
       "usage: asu_sim_recording --out DIR [--format tum|redwood|7scenes] [--seed N] [--frames N]"
-      " [--area M2] [--noise MODEL]\n";
+      " [--area M2] [--noise MODEL] [--pitch-deg DOWN]\n";
   for (int i = 1; i < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "-h" || k == "--help") {
@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
         config.frames = std::stoi(v);
       } else if (k == "--area") {
         config.floor_area_m2 = std::stod(v);
+      } else if (k == "--pitch-deg") {
+        config.pitch_down_rad = std::stod(v) * 3.14159265358979323846 / 180.0;
       } else if (k == "--noise") {
         config.noise = v;
       } else {

@@ -1,9 +1,10 @@
 // Finding the floor of a hand-held recording, so that the map can be published gravity-aligned
 // with the floor at z = 0 (the semantic network's height channel assumes it). A RANSAC plane fit
 // on back-projected points of the first frames, with the cameras' "up" (-y of the optical frame)
-// as the prior: a candidate plane must be within max_tilt_deg of it and lie below every camera by
-// at least min_camera_height_m; among those the plane with the most inliers minus the points
-// clearly below it wins (a table top has the floor beneath it), refined by least squares.
+// as the prior: candidate planes go through three points that lie lower than every camera (along
+// the prior) by min_camera_height_m, must be within max_tilt_deg of the prior and lie below every
+// camera by at least min_camera_height_m; among those the plane with the most inliers minus the
+// points clearly below it wins (a table top has the floor beneath it), refined by least squares.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +28,7 @@ struct FloorFitConfig {
   double inlier_distance_m = 0.02;
   double max_tilt_deg = 45.0;  // hand-held cameras often look 20-40 deg down
   double min_camera_height_m = 0.2;
-  double min_inlier_fraction = 0.05;  // of all sampled points
+  double min_inlier_fraction = 0.05;  // of the sampled points lower than every camera
   int min_inliers = 300;
   std::uint32_t seed = 1;
   Status validate() const;  // names the field

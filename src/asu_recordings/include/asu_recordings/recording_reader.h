@@ -34,7 +34,8 @@ struct RecordingConfig {
   double depth_units_per_m = 0.0;
   // Layouts without stamps (Redwood, 7-Scenes): frame i is at first_stamp_s + i / frame_rate_hz.
   double frame_rate_hz = 30.0;
-  double first_stamp_s = 1.0;  // not 0: ROS reads time 0 as "latest" in tf look-ups
+  double first_stamp_s = 2.0;  // not near 0: ROS reads time 0 as "latest" in tf look-ups, and
+                               // /clock starts lead_in_s earlier
   // TUM: rgb and depth images are associated when their stamps are this close (TUM's
   // associate.py default), and a ground-truth pose is interpolated only between samples at most
   // max_pose_gap_s apart.
