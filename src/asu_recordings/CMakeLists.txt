@@ -59,6 +59,11 @@ if(CATKIN_ENABLE_TESTING)
   file(GLOB ROS_TESTS CONFIGURE_DEPENDS test/ros/*_test.cpp)
   catkin_add_gtest(asu_recordings_ros_test ${ROS_TESTS})
   target_link_libraries(asu_recordings_ros_test asu_recordings_ros ${GTEST_MAIN_LIBRARIES})
+  # The player's ROS face, in-process against a rostest master.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(asu_recordings_player_node_test test/ros/player_node.test
+                    test/ros/player_node_rostest.cpp)
+  target_link_libraries(asu_recordings_player_node_test asu_recordings_ros ${GTEST_LIBRARIES})
   # Sequences written from the simulator's renderer (test-only dependency on asu_sim): the
   # tool writes them for scripts/map_recording.sh, the test reads them back.
   find_package(asu_sim QUIET)

@@ -19,5 +19,6 @@
   <depend>libopencv-dev</depend>
   <depend>nlohmann-json3-dev</depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
   <test_depend>asu_sim</test_depend>
 </package>
