@@ -43,7 +43,7 @@ def read_bag(path):
     import rosbag  # python3-rosbag, Debian's
     out = {"fusion": {}, "occupancy": {}, "semantic": {}, "player": {}}
     fusion_ms, occ_ms, sem_ms, sem_latency = [], [], [], []
-    last_fused = last_inserted = last_update = -1
+    last_fused = last_inserted = last_update = 0  # counts start at 0: the first real sample is 1
     with rosbag.Bag(path) as bag:
         for topic, msg, _ in bag.read_messages(
                 topics=["/fusion_status", "/occupancy_status", "/semantic/status", "/player/status"]):
