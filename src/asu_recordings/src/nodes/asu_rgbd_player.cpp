@@ -16,6 +16,16 @@
 
 namespace {
 
+constexpr char kUsage[] =
+    "usage: rosrun asu_recordings asu_rgbd_player _dir:=DIR [_format:=auto|tum|redwood|7scenes]\n"
+    "         [_rate:=1.0] [_depth_encoding:=32FC1|16UC1] [_camera:=default] [_T_map_world:=[...]]\n"
+    "         ... (publishes the recording on the camera topics in simulated time on /clock)\n"
+    "       asu_rgbd_player DIR --bag OUT.bag [--format F] [--depth-encoding E] [--camera NAME]\n"
+    "         [--fx F --fy F --cx C --cy C] [--start-frame N] [--max-frames N] [--no-floor-fit]\n"
+    "         [--require-floor] [--T-map-world 'x y z qx qy qz qw'] [--frame-rate HZ]\n"
+    "         [--depth-units-per-m U] [--info FILE]   (writes a rosbag; no ROS master needed)\n"
+    "Layouts, parameters, the floor fit: src/asu_recordings/README.md\n";
+
 void LogPrepared(const asu::recordings::PreparedRecording& rec, std::ostream& out) {
   const asu::PinholeCamera& c = rec.camera;
   out << "asu_rgbd_player: " << rec.reader->describe() << "; playing frames [" << rec.first << ", "
@@ -70,6 +80,12 @@ int RunBag(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  for (const std::string& a : args) {
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    }
+  }
   for (const std::string& a : args) {
     if (a == "--bag") return RunBag(args);
   }

@@ -6,11 +6,22 @@
 #include <sensor_msgs/PointCloud2.h>
 
 #include <fstream>
+#include <iostream>
+#include <string>
 
 #include "asu_recordings/ros/labelled_cloud_msg.h"
 #include "asu_ros_common/ros/param_reader.h"
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "-h" || std::string(argv[i]) == "--help") {
+      std::cout << "usage: rosrun asu_recordings asu_save_labelled_surface _path:=OUT.ply "
+                   "[_shares_path:=OUT.json] [_timeout_s:=30]\n"
+                   "  writes the latched semantic/cloud of asu_semantic_node as a PLY with a class "
+                   "field, and the class shares as JSON\n";
+      return 0;
+    }
+  }
   ros::init(argc, argv, "asu_save_labelled_surface");
   ros::NodeHandle nh, nh_private("~");
   std::string path, shares_path, e;
