@@ -38,10 +38,17 @@ Status WriteSimSequence(const SimSequenceConfig& config, SimSequence* written) {
   survey.num_frames = config.frames;
   survey.step_m = config.step_m;
   survey.seed = config.seed;
+  // The survey keeps 0.35 m from obstacles; a small house may not have that around its start
+  // pose, so the clearance is relaxed step by step down to the robot's own margin.
   std::vector<sim::SurveyPose> poses;
-  if (Status s = sim::MakeSurveyTrajectory(scene, sim::RobotConfig(), survey, &poses); !s.ok()) {
-    return Status::Error("survey trajectory: " + s.message());
+  Status survey_status = Status::Error("no survey");
+  for (double clearance_m : {0.35, 0.25, 0.15}) {
+    survey.clearance_m = clearance_m;
+    poses.clear();
+    survey_status = sim::MakeSurveyTrajectory(scene, sim::RobotConfig(), survey, &poses);
+    if (survey_status.ok()) break;
   }
+  if (!survey_status.ok()) return Status::Error("survey trajectory: " + survey_status.message());
   sim::RenderConfig render;
   sim::DepthNoiseModelFromName(config.noise, &render.noise.model);
   render.noise.seed = config.seed;
