@@ -47,7 +47,7 @@ if [[ ! -f "$MODEL" ]]; then
   echo "bench_semantic.sh: --model $MODEL: no such file" >&2
   exit 2
 fi
-BENCH="${ASU_SEMANTIC_BENCH:-$WS/devel/lib/asu_semantic/asu_semantic_bench}"
+BENCH="${ASU_SEMANTIC_BENCH:-$WS/devel/lib/asu_eval/asu_semantic_bench}"
 if [[ -z "${ASU_SEMANTIC_BENCH:-}" && ( ! -x "$BENCH" || "${ASU_SKIP_BUILD:-0}" != 1 ) ]]; then
   "$ROOT/scripts/build.sh" asu_semantic_bench >/dev/null
 fi
@@ -92,7 +92,7 @@ else
 fi
 "$BENCH" --seeds "$SEEDS" --model "$WORK/model.onnx" --json "$WORK/ours.json" \
   --dump-cubes "$WORK/cubes" --bookstore "$BOOKSTORE" "${WORLDS[@]}" "${HELDOUT[@]}" "${EXTRA[@]}"
-OMP_NUM_THREADS=1 "$VENV/bin/python" "$PKG/scripts/onnxruntime_peer.py" \
+OMP_NUM_THREADS=1 "$VENV/bin/python" "$ROOT/src/asu_eval/scripts/onnxruntime_peer.py" \
   --cubes "$WORK/cubes" --model "$WORK/model.onnx" --json "$WORK/peer.json"
 /usr/bin/python3 - "$WORK/ours.json" "$WORK/peer.json" "$JSON" "$MODEL" <<'PY'
 import hashlib, json, sys

@@ -63,10 +63,10 @@ if ((SMOKE && !OUT_SET)); then
   OUT="${OUT%/}_smoke"
 fi
 DATA="${DATA:-$OUT/data}"
-if [[ ! -x "$WS/devel/lib/asu_semantic/asu_semantic_dataset" || "${ASU_SKIP_BUILD:-0}" != 1 ]]; then
+if [[ ! -x "$WS/devel/lib/asu_eval/asu_semantic_dataset" || "${ASU_SKIP_BUILD:-0}" != 1 ]]; then
   "$ROOT/scripts/build.sh" asu_semantic_dataset >/dev/null
 fi
-DATASET="$WS/devel/lib/asu_semantic/asu_semantic_dataset"
+DATASET="$WS/devel/lib/asu_eval/asu_semantic_dataset"
 split_field() {  # split_field SPLIT KEY
   /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]][sys.argv[3]])" \
     "$PKG/training/splits.json" "$1" "$2"

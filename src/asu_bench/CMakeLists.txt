@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS asu_core asu_sim asu_fusion asu_occupancy asu_semantic
-             asu_planner)
+             asu_eval asu_planner)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core dnn)
 find_package(nlohmann_json REQUIRED)
@@ -14,7 +14,7 @@ find_package(nlohmann_json REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asu_bench
-  CATKIN_DEPENDS asu_core asu_sim asu_fusion asu_occupancy asu_semantic asu_planner
+  CATKIN_DEPENDS asu_core asu_sim asu_fusion asu_occupancy asu_semantic asu_eval asu_planner
 )
 
 # asu_occupancy exports its ROS adapter too: the benchmarks link the ROS-free libraries only.

@@ -11,6 +11,7 @@
   <depend>asu_fusion</depend>
   <depend>asu_occupancy</depend>
   <depend>asu_semantic</depend>
+  <depend>asu_eval</depend>
   <depend>asu_planner</depend>
   <depend>libopencv-dev</depend>
   <depend>nlohmann-json3-dev</depend>

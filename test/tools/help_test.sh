@@ -8,12 +8,12 @@ ROOT="$2"
 tools=(
   asu_sim/asu_scene_tool asu_sim/asu_sim_bench
   asu_fusion/asu_volume_tool
-  asu_semantic/asu_semantic_dataset asu_semantic/asu_semantic_bench
-  asu_semantic/asu_semantic_object_sweep
+  asu_eval/asu_semantic_dataset asu_eval/asu_semantic_bench
+  asu_eval/asu_semantic_object_sweep
   asu_telemetry/asu_monitor asu_telemetry/asu_report asu_telemetry/asu_synthetic_run
   asu_telemetry/asu_telemetry_bench asu_telemetry/plot_report.py
   asu_bench/asu_mapping_bench asu_bench/asu_planner_bench asu_bench/asu_exploration_run
-  asu_bench/asu_bench_sweep asu_bench/bench_report.py asu_bench/bench_snapshot.py
+  asu_bench/asu_bench asu_bench/bench_report.py asu_bench/bench_snapshot.py
 )
 scripts=(demo.sh test.sh build.sh setup.sh train_semantic.sh bench_semantic.sh bench_mapping.sh
   bench_planner.sh bench_sim.sh bench_exploration.sh bench_snapshot.sh)

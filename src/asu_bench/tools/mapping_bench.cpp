@@ -21,9 +21,9 @@
 #include "asu_fusion/mesh_extractor.h"
 #include "asu_fusion/mesh_io.h"
 #include "asu_fusion/tsdf_integrator.h"
-#include "asu_occupancy/map_comparison.h"
+#include "asu_eval/map_comparison.h"
 #include "asu_occupancy/occupancy_map.h"
-#include "asu_occupancy/reference_insertion.h"
+#include "asu_eval/reference_insertion.h"
 #include "asu_sim/renderer.h"
 #include "asu_sim/scene_source.h"
 

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "asu_occupancy/map_comparison.h"
 #include "asu_occupancy/occupancy_map.h"
+#include "same_occupancy.h"
 #include "synthetic_scene.h"
 
 namespace asu::occupancy {
@@ -37,9 +37,7 @@ TEST(OctomapIo, BinaryStreamRoundTripKeepsEveryVoxelClass) {
   ASSERT_GT(bytes.size(), 1000u);
   std::unique_ptr<octomap::OcTree> back;
   ASSERT_TRUE(DeserializeBinary(bytes, 0.05, &back).ok());
-  const MapAgreement m = CompareMaps(map->tree(), *back);
-  EXPECT_EQ(m.compared, map->numFree() + map->numOccupied());
-  EXPECT_EQ(m.agreeing, m.compared);
+  EXPECT_TRUE(test::SameOccupancy(map->tree(), *back));
   // Maximum likelihood: occupied voxels come back at the upper clamp, free at the lower.
   for (auto it = back->begin_leafs(); it != back->end_leafs(); ++it) {
     EXPECT_TRUE(it->getLogOdds() == back->getClampingThresMaxLog() ||
@@ -71,9 +69,7 @@ TEST(OctomapIo, SavedBtFileIsReadable) {
   octomap::OcTree read(0.1);
   ASSERT_TRUE(read.readBinary(path));
   EXPECT_DOUBLE_EQ(read.getResolution(), 0.05);
-  const MapAgreement m = CompareMaps(map->tree(), read);
-  EXPECT_EQ(m.agreeing, m.compared);
-  EXPECT_EQ(m.compared, map->numFree() + map->numOccupied());
+  EXPECT_TRUE(test::SameOccupancy(map->tree(), read));
   EXPECT_FALSE(SaveBinaryFile(map->tree(), "/nonexistent_dir/x.bt").ok());
 
   // Debian's octomap-tools read it too (when installed).

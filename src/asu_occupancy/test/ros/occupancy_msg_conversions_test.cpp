@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "asu_occupancy/map_comparison.h"
+#include "../same_occupancy.h"
 #include "asu_occupancy/occupancy_map.h"
 #include "asu_ros_common/ros/conversions.h"
 
@@ -92,9 +92,7 @@ TEST(OctomapMsg, RoundTrip) {
   EXPECT_DOUBLE_EQ(msg.resolution, 0.05);
   std::unique_ptr<octomap::OcTree> back;
   ASSERT_TRUE(ros_conv::FromOctomapMsg(msg, &back).ok());
-  const MapAgreement m = CompareMaps(map.tree(), *back);
-  EXPECT_EQ(m.compared, 402u);
-  EXPECT_EQ(m.agreeing, 402u);
+  EXPECT_TRUE(test::SameOccupancy(map.tree(), *back));
   asu_msgs::Octomap again;
   ros_conv::ToOctomapMsg(*back, &again);
   EXPECT_EQ(again.data, msg.data);

@@ -1,5 +1,5 @@
 """Voxel accuracy and mean IoU over the classes present (the same definitions as the C++
-ConfusionMatrix in include/asu_semantic/eval/confusion_matrix.h)."""
+ConfusionMatrix in asu_eval: include/asu_eval/confusion_matrix.h)."""
 import numpy as np
 
 
