@@ -79,7 +79,8 @@ Status FloorFitConfig::validate() const {
   if (!(max_tilt_deg > 0.0 && max_tilt_deg <= 90.0)) {
     return Status::Error("floor fit: max_tilt_deg must be in (0, 90]");
   }
-  if (!(min_camera_height_m >= 0.0)) return Status::Error("floor fit: min_camera_height_m must be >= 0");
+  if (!(min_camera_height_m >= 0.0))
+    return Status::Error("floor fit: min_camera_height_m must be >= 0");
   if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0)) {
     return Status::Error("floor fit: min_inlier_fraction must be in [0, 1]");
   }
@@ -107,7 +108,8 @@ bool FloorSamples::add(const RgbdFrame& frame, const PinholeCamera& camera,
 
 Isometry3d MapFromPlane(const Vector3d& normal_world, double offset_m) {
   Isometry3d T = Isometry3d::Identity();
-  T.linear() = Eigen::Quaterniond::FromTwoVectors(normal_world, Vector3d::UnitZ()).toRotationMatrix();
+  T.linear() =
+      Eigen::Quaterniond::FromTwoVectors(normal_world, Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Vector3d(0.0, 0.0, offset_m);
   return T;
 }
@@ -132,7 +134,8 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   // prior: a horizontal camera sees mostly walls and ceiling, and a floor that is a tenth of the
   // points would rarely give three floor points in a row.
   double lowest_camera = std::numeric_limits<double>::infinity();
-  for (const Vector3d& c : s.camera_centres_world) lowest_camera = std::min(lowest_camera, up.dot(c));
+  for (const Vector3d& c : s.camera_centres_world)
+    lowest_camera = std::min(lowest_camera, up.dot(c));
   std::vector<std::size_t> pool;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (up.dot(pts[i]) < lowest_camera - config.min_camera_height_m) pool.push_back(i);

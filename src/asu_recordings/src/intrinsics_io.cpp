@@ -37,9 +37,9 @@ Status ReadOpen3dIntrinsics(const std::string& path, PinholeCamera* camera) {
 
 Status WriteOpen3dIntrinsics(const std::string& path, const PinholeCamera& c) {
   std::ofstream out(path);
-  out << std::setprecision(12) << "{\n  \"width\": " << c.width_px << ",\n  \"height\": " << c.height_px
-      << ",\n  \"intrinsic_matrix\": [" << c.fx_px << ", 0, 0, 0, " << c.fy_px << ", 0, " << c.cx_px
-      << ", " << c.cy_px << ", 1]\n}\n";
+  out << std::setprecision(12) << "{\n  \"width\": " << c.width_px
+      << ",\n  \"height\": " << c.height_px << ",\n  \"intrinsic_matrix\": [" << c.fx_px
+      << ", 0, 0, 0, " << c.fy_px << ", 0, " << c.cx_px << ", " << c.cy_px << ", 1]\n}\n";
   if (!out) return Status::Error("cannot write " + path);
   return Status::Ok();
 }

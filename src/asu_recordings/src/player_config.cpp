@@ -41,10 +41,12 @@ Status FirstFrames(const PlayerConfig& config, const PreparedRecording& p, Floor
 }  // namespace
 
 Status PlayerConfig::validate() const {
-  if (directory.empty()) return Status::Error("parameter ~dir is required (the recording's folder)");
+  if (directory.empty())
+    return Status::Error("parameter ~dir is required (the recording's folder)");
   RecordingFormat f;
   if (format != "auto" && !ParseFormat(format, &f)) {
-    return Status::Error("parameter ~format: unknown '" + format + "' (auto, tum, redwood, 7scenes)");
+    return Status::Error("parameter ~format: unknown '" + format +
+                         "' (auto, tum, redwood, 7scenes)");
   }
   if (!(rate > 0.0)) return Status::Error("parameter ~rate must be > 0");
   if (depth_encoding != "32FC1" && depth_encoding != "16UC1") {
@@ -63,7 +65,8 @@ Status PlayerConfig::validate() const {
     return Status::Error("parameter ~T_map_world must be 7 numbers: x y z qx qy qz qw");
   }
   if (T_map_world.size() == 7 &&
-      Eigen::Vector4d(T_map_world[3], T_map_world[4], T_map_world[5], T_map_world[6]).norm() < 1e-6) {
+      Eigen::Vector4d(T_map_world[3], T_map_world[4], T_map_world[5], T_map_world[6]).norm() <
+          1e-6) {
     return Status::Error("parameter ~T_map_world: zero quaternion");
   }
   if (Status s = floor.validate(); !s.ok()) return Status::Error("parameter ~" + s.message());
@@ -87,7 +90,8 @@ std::string PlaybackCounts::summary() const {
   std::ostringstream ss;
   ss << published << " of " << total << " frames published";
   if (without_pose > 0) ss << ", " << without_pose << " skipped without a pose";
-  if (unreadable > 0) ss << ", " << unreadable << " skipped unreadable (last: " << last_error << ")";
+  if (unreadable > 0)
+    ss << ", " << unreadable << " skipped unreadable (last: " << last_error << ")";
   return ss.str();
 }
 
@@ -104,8 +108,9 @@ std::string PreparedRecordingJson(const PreparedRecording& p) {
   const Vector3d t = p.T_map_world.translation();
   std::ostringstream ss;
   ss << std::setprecision(10) << "{\n  \"format\": " << quoted(FormatName(p.reader->format()))
-     << ",\n  \"recording\": " << quoted(p.reader->describe()) << ",\n  \"first_frame\": " << p.first
-     << ",\n  \"end_frame\": " << p.end << ",\n  \"camera\": {\"width_px\": " << p.camera.width_px
+     << ",\n  \"recording\": " << quoted(p.reader->describe())
+     << ",\n  \"first_frame\": " << p.first << ",\n  \"end_frame\": " << p.end
+     << ",\n  \"camera\": {\"width_px\": " << p.camera.width_px
      << ", \"height_px\": " << p.camera.height_px << ", \"fx_px\": " << p.camera.fx_px
      << ", \"fy_px\": " << p.camera.fy_px << ", \"cx_px\": " << p.camera.cx_px
      << ", \"cy_px\": " << p.camera.cy_px << ", \"source\": " << quoted(p.camera_source)
@@ -131,7 +136,8 @@ Status PrepareRecording(const PlayerConfig& config, PreparedRecording* out) {
   p.first = static_cast<std::size_t>(config.start_frame);
   if (p.first >= p.reader->size()) {
     return Status::Error("parameter ~start_frame " + std::to_string(config.start_frame) +
-                         " is past the recording's " + std::to_string(p.reader->size()) + " frames");
+                         " is past the recording's " + std::to_string(p.reader->size()) +
+                         " frames");
   }
   p.end = p.reader->size();
   if (config.max_frames > 0) p.end = std::min(p.end, p.first + config.max_frames);
@@ -166,7 +172,8 @@ Status PrepareRecording(const PlayerConfig& config, PreparedRecording* out) {
 
   if (!config.T_map_world.empty()) {
     const auto& v = config.T_map_world;
-    p.T_map_world = MakeIsometry(Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond(v[6], v[3], v[4], v[5]));
+    p.T_map_world =
+        MakeIsometry(Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond(v[6], v[3], v[4], v[5]));
     p.map_source = "parameter ~T_map_world";
   } else if (config.fit_floor) {
     p.floor = FitFloor(samples, config.floor);
@@ -174,8 +181,9 @@ Status PrepareRecording(const PlayerConfig& config, PreparedRecording* out) {
     if (!p.floor.found && config.require_floor) {
       return Status::Error("~require_floor is set and " + p.floor.message);
     }
-    p.map_source = p.floor.found ? "floor fit" : "fallback (no floor): cameras' up along +z, "
-                                                 "z = 0 at the lowest surface seen";
+    p.map_source = p.floor.found ? "floor fit"
+                                 : "fallback (no floor): cameras' up along +z, "
+                                   "z = 0 at the lowest surface seen";
   } else {
     p.map_source = "identity (the recording's world)";
   }

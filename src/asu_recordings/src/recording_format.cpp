@@ -10,7 +10,8 @@ namespace asu::recordings {
 namespace fs = std::filesystem;
 
 Status RecordingConfig::validate() const {
-  if (!(depth_units_per_m >= 0.0)) return Status::Error("depth_units_per_m must be >= 0 (0 = the layout's)");
+  if (!(depth_units_per_m >= 0.0))
+    return Status::Error("depth_units_per_m must be >= 0 (0 = the layout's)");
   if (!(frame_rate_hz > 0.0)) return Status::Error("frame_rate_hz must be > 0");
   if (!(first_stamp_s > 0.0)) return Status::Error("first_stamp_s must be > 0");
   if (!(max_association_dt_s > 0.0)) return Status::Error("max_association_dt_s must be > 0");
@@ -20,9 +21,12 @@ Status RecordingConfig::validate() const {
 
 const char* FormatName(RecordingFormat format) {
   switch (format) {
-    case RecordingFormat::kTum: return "tum";
-    case RecordingFormat::kRedwood: return "redwood";
-    case RecordingFormat::kSevenScenes: return "7scenes";
+    case RecordingFormat::kTum:
+      return "tum";
+    case RecordingFormat::kRedwood:
+      return "redwood";
+    case RecordingFormat::kSevenScenes:
+      return "7scenes";
   }
   return "?";
 }
@@ -68,9 +72,12 @@ Status DetectFormat(const std::string& directory, RecordingFormat* format) {
 
 std::unique_ptr<RecordingReader> MakeReader(RecordingFormat format, const RecordingConfig& config) {
   switch (format) {
-    case RecordingFormat::kTum: return std::make_unique<TumReader>(config);
-    case RecordingFormat::kRedwood: return std::make_unique<RedwoodReader>(config);
-    case RecordingFormat::kSevenScenes: return std::make_unique<SevenScenesReader>(config);
+    case RecordingFormat::kTum:
+      return std::make_unique<TumReader>(config);
+    case RecordingFormat::kRedwood:
+      return std::make_unique<RedwoodReader>(config);
+    case RecordingFormat::kSevenScenes:
+      return std::make_unique<SevenScenesReader>(config);
   }
   return nullptr;
 }

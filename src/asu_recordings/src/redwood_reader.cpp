@@ -23,7 +23,8 @@ std::vector<std::string> ListImages(const fs::path& dir, const std::vector<std::
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     if (!entry.is_regular_file()) continue;
     const std::string ext = Lower(entry.path().extension().string());
-    if (std::find(exts.begin(), exts.end(), ext) != exts.end()) out.push_back(entry.path().string());
+    if (std::find(exts.begin(), exts.end(), ext) != exts.end())
+      out.push_back(entry.path().string());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -52,7 +53,8 @@ Status FindTrajectory(const fs::path& dir, std::string* path) {
     return Status::Error(dir.string() + ": no trajectory.log (nor a *traj*.log / *traj*.txt file)");
   }
   return Status::Error(dir.string() + ": no trajectory.log and " + std::to_string(found.size()) +
-                       " candidates (" + found[0] + ", " + found[1] + ", ...): rename one to trajectory.log");
+                       " candidates (" + found[0] + ", " + found[1] +
+                       ", ...): rename one to trajectory.log");
 }
 
 }  // namespace
@@ -68,7 +70,8 @@ Status RedwoodReader::open(const std::string& directory) {
       break;
     }
   }
-  if (color_dir.empty()) return Status::Error(directory + ": no color/, image/, rgb/ or colors/ folder");
+  if (color_dir.empty())
+    return Status::Error(directory + ": no color/, image/, rgb/ or colors/ folder");
   depth_paths_ = ListImages(dir / "depth", {".png"});
   rgb_paths_ = ListImages(color_dir, {".png", ".jpg", ".jpeg"});
   if (depth_paths_.empty()) return Status::Error(directory + "/depth: no PNG images");
@@ -101,8 +104,8 @@ double RedwoodReader::stampS(std::size_t index) const {
 Status RedwoodReader::read(std::size_t index, RgbdFrame* frame) const {
   if (index >= depth_paths_.size()) return Status::Error("frame index out of range");
   RgbdFrame f;
-  const double units = config_.depth_units_per_m > 0.0 ? config_.depth_units_per_m
-                                                       : DefaultDepthUnitsPerM(format());
+  const double units =
+      config_.depth_units_per_m > 0.0 ? config_.depth_units_per_m : DefaultDepthUnitsPerM(format());
   if (Status s = ReadRgbdImages(depth_paths_[index], rgb_paths_[index], units, &f.depth_m, &f.rgb);
       !s.ok()) {
     return s;

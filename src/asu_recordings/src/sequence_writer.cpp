@@ -83,7 +83,8 @@ Status SequenceWriter::close() {
     if (Status s = WriteTumFileList(dir_ + "/depth.txt", depth_list_); !s.ok()) return s;
     return WriteTumTrajectory(dir_ + "/groundtruth.txt", tum_poses_);
   }
-  if (format_ == RecordingFormat::kRedwood) return WriteTrajectoryLog(dir_ + "/trajectory.log", log_poses_);
+  if (format_ == RecordingFormat::kRedwood)
+    return WriteTrajectoryLog(dir_ + "/trajectory.log", log_poses_);
   return Status::Ok();
 }
 

@@ -44,8 +44,8 @@ Status SevenScenesReader::read(std::size_t index, RgbdFrame* frame) const {
   if (index >= prefixes_.size()) return Status::Error("frame index out of range");
   RgbdFrame f;
   const std::string& prefix = prefixes_[index];
-  const double units = config_.depth_units_per_m > 0.0 ? config_.depth_units_per_m
-                                                       : DefaultDepthUnitsPerM(format());
+  const double units =
+      config_.depth_units_per_m > 0.0 ? config_.depth_units_per_m : DefaultDepthUnitsPerM(format());
   f.depth_path = prefix + kDepthSuffix;
   f.rgb_path = prefix + ".color.png";
   if (Status s = ReadRgbdImages(f.depth_path, f.rgb_path, units, &f.depth_m, &f.rgb); !s.ok()) {

@@ -77,8 +77,9 @@ Status ReadTumTrajectory(const std::string& path, std::vector<StampedPose>* pose
     if (q.norm() < 1e-6) return LineError(path, n, "zero quaternion");
     out.push_back({v[0], MakeIsometry(Vector3d(v[1], v[2], v[3]), q)});
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const StampedPose& a, const StampedPose& b) { return a.stamp_s < b.stamp_s; });
+  std::stable_sort(out.begin(), out.end(), [](const StampedPose& a, const StampedPose& b) {
+    return a.stamp_s < b.stamp_s;
+  });
   *poses = std::move(out);
   return Status::Ok();
 }
@@ -112,8 +113,9 @@ Status ReadTumFileList(const std::string& path, std::vector<StampedFile>* files)
     }
     out.push_back(f);
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const StampedFile& a, const StampedFile& b) { return a.stamp_s < b.stamp_s; });
+  std::stable_sort(out.begin(), out.end(), [](const StampedFile& a, const StampedFile& b) {
+    return a.stamp_s < b.stamp_s;
+  });
   *files = std::move(out);
   return Status::Ok();
 }
@@ -131,9 +133,8 @@ bool InterpolatePose(const std::vector<StampedPose>& poses, double stamp_s, doub
   if (poses.empty() || stamp_s < poses.front().stamp_s || stamp_s > poses.back().stamp_s) {
     return false;
   }
-  auto hi = std::lower_bound(
-      poses.begin(), poses.end(), stamp_s,
-      [](const StampedPose& p, double t) { return p.stamp_s < t; });
+  auto hi = std::lower_bound(poses.begin(), poses.end(), stamp_s,
+                             [](const StampedPose& p, double t) { return p.stamp_s < t; });
   if (hi->stamp_s == stamp_s) {
     *T_world_camera = hi->T_world_camera;
     return true;
@@ -143,7 +144,8 @@ bool InterpolatePose(const std::vector<StampedPose>& poses, double stamp_s, doub
   if (dt > max_gap_s) return false;
   const double a = (stamp_s - lo->stamp_s) / dt;
   const Eigen::Quaterniond q0(lo->T_world_camera.linear()), q1(hi->T_world_camera.linear());
-  const Vector3d t = (1.0 - a) * lo->T_world_camera.translation() + a * hi->T_world_camera.translation();
+  const Vector3d t =
+      (1.0 - a) * lo->T_world_camera.translation() + a * hi->T_world_camera.translation();
   *T_world_camera = MakeIsometry(t, q0.slerp(a, q1));
   return true;
 }
@@ -171,20 +173,23 @@ Status ReadTrajectoryLog(const std::string& path, std::vector<IndexedPose>* pose
     for (int r = 0; r < 4; ++r) {
       double row[4];
       if (!next_line(&line)) {
-        return LineError(path, n, "file ends inside the matrix of the block at line " +
-                                      std::to_string(meta_line));
+        return LineError(
+            path, n,
+            "file ends inside the matrix of the block at line " + std::to_string(meta_line));
       }
-      if (!ParseNumbers(line, 4, row)) return LineError(path, n, "expected 4 numbers of a matrix row");
+      if (!ParseNumbers(line, 4, row))
+        return LineError(path, n, "expected 4 numbers of a matrix row");
       M.row(r) << row[0], row[1], row[2], row[3];
     }
     IndexedPose p;
     p.frame = static_cast<int>(meta[0]);
     if (!out.empty() && p.frame <= out.back().frame) {
-      return LineError(path, meta_line, "frame index " + std::to_string(p.frame) +
-                                            " does not increase");
+      return LineError(path, meta_line,
+                       "frame index " + std::to_string(p.frame) + " does not increase");
     }
     if (Status s = IsometryFromMatrix(M, 1e-3, &p.T_world_camera); !s.ok()) {
-      return LineError(path, meta_line, "block of frame " + std::to_string(p.frame) + ": " + s.message());
+      return LineError(path, meta_line,
+                       "block of frame " + std::to_string(p.frame) + ": " + s.message());
     }
     out.push_back(p);
   }

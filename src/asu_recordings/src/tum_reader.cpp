@@ -50,8 +50,8 @@ Status TumReader::read(std::size_t index, RgbdFrame* frame) const {
   if (index >= frames_.size()) return Status::Error("frame index out of range");
   const Entry& e = frames_[index];
   RgbdFrame f;
-  const double units = config_.depth_units_per_m > 0.0 ? config_.depth_units_per_m
-                                                       : DefaultDepthUnitsPerM(format());
+  const double units =
+      config_.depth_units_per_m > 0.0 ? config_.depth_units_per_m : DefaultDepthUnitsPerM(format());
   if (Status s = ReadRgbdImages(e.depth_path, e.rgb_path, units, &f.depth_m, &f.rgb); !s.ok()) {
     return s;
   }

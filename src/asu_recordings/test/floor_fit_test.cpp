@@ -17,9 +17,9 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // A recording's world in which the floor is tilted by 20 deg and 1.1 m below the origin.
 struct TiltedRoom {
-  Eigen::Matrix3d R_world_room =
-      (Eigen::AngleAxisd(20.0 * kDeg, Vector3d(1, 1, 0).normalized()) *
-       Eigen::AngleAxisd(0.4, Vector3d::UnitZ())).toRotationMatrix();
+  Eigen::Matrix3d R_world_room = (Eigen::AngleAxisd(20.0 * kDeg, Vector3d(1, 1, 0).normalized()) *
+                                  Eigen::AngleAxisd(0.4, Vector3d::UnitZ()))
+                                     .toRotationMatrix();
   Vector3d origin_world = Vector3d(0.3, -0.2, -1.1);  // the room's floor origin in the world
   Vector3d up() const { return R_world_room * Vector3d::UnitZ(); }
   Vector3d toWorld(const Vector3d& p_room) const { return R_world_room * p_room + origin_world; }
@@ -50,8 +50,8 @@ FloorSamples Sample(const std::vector<PlanePatch>& scene, const TiltedRoom& room
   std::normal_distribution<float> noise(0.0f, static_cast<float>(noise_m));
   const PinholeCamera camera = testing::SmallCamera();
   for (std::size_t i = 0; i < views.size(); ++i) {
-    const Isometry3d T = LookAlong(room.toWorld(views[i].first),
-                                   room.R_world_room * views[i].second, room.up());
+    const Isometry3d T =
+        LookAlong(room.toWorld(views[i].first), room.R_world_room * views[i].second, room.up());
     RgbdFrame f = RenderFrame(scene, camera, T, i);
     if (noise_m > 0.0) {
       for (auto it = f.depth_m.begin<float>(); it != f.depth_m.end<float>(); ++it) {
@@ -65,16 +65,18 @@ FloorSamples Sample(const std::vector<PlanePatch>& scene, const TiltedRoom& room
 
 // Cameras 1.4 m up, looking 25-35 deg down, around the room.
 std::vector<std::pair<Vector3d, Vector3d>> HandheldViews() {
-  return {{{0, 0, 1.4}, {1, 0, -0.5}},   {{0.5, 0.2, 1.35}, {1, 0.3, -0.6}},
-          {{1, 0.5, 1.45}, {0.8, 1, -0.7}}, {{1.2, 1, 1.4}, {0, 1, -0.55}}};
+  return {{{0, 0, 1.4}, {1, 0, -0.5}},
+          {{0.5, 0.2, 1.35}, {1, 0.3, -0.6}},
+          {{1, 0.5, 1.45}, {0.8, 1, -0.7}},
+          {{1.2, 1, 1.4}, {0, 1, -0.55}}};
 }
 
 void ExpectFloorAtZeroAndNormalUp(const FloorFit& fit, const TiltedRoom& room) {
   ASSERT_TRUE(fit.found) << fit.message;
   EXPECT_LT(std::acos(std::min(1.0, fit.normal_world.dot(room.up()))), 1.0 * kDeg);
   EXPECT_LT(std::acos(std::min(1.0, (fit.T_map_world.linear() * room.up()).z())), 1.0 * kDeg);
-  for (const Vector3d& p_room : {Vector3d(0, 0, 0), Vector3d(3, 0, 0), Vector3d(0, 3, 0),
-                                 Vector3d(2, 2, 0)}) {
+  for (const Vector3d& p_room :
+       {Vector3d(0, 0, 0), Vector3d(3, 0, 0), Vector3d(0, 3, 0), Vector3d(2, 2, 0)}) {
     EXPECT_NEAR((fit.T_map_world * room.toWorld(p_room)).z(), 0.0, 0.01) << p_room.transpose();
   }
   // Above the floor is +z in the map.
@@ -84,7 +86,7 @@ void ExpectFloorAtZeroAndNormalUp(const FloorFit& fit, const TiltedRoom& room) {
 TEST(FloorFit, RecoversATiltedFloorUnderATableAndBesideAWall) {
   const TiltedRoom room;
   const std::vector<PlanePatch> scene = {
-      room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9),                     // floor
+      room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9),                        // floor
       room.plane(Vector3d::UnitZ(), Vector3d(2.2, 0.6, 0.75), 0.5, {90, 60, 30}),  // table top
       room.plane(Vector3d::UnitX(), Vector3d(4, 0, 0), 1e9, {220, 220, 200})};     // wall
   const FloorSamples samples = Sample(scene, room, HandheldViews(), 0.0);
@@ -95,9 +97,8 @@ TEST(FloorFit, RecoversATiltedFloorUnderATableAndBesideAWall) {
 
 TEST(FloorFit, ToleratesDepthNoise) {
   const TiltedRoom room;
-  const std::vector<PlanePatch> scene = {
-      room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9),
-      room.plane(Vector3d::UnitX(), Vector3d(4, 0, 0), 1e9)};
+  const std::vector<PlanePatch> scene = {room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9),
+                                         room.plane(Vector3d::UnitX(), Vector3d(4, 0, 0), 1e9)};
   const FloorFit fit = FitFloor(Sample(scene, room, HandheldViews(), 0.005), SmallCameraConfig());
   ExpectFloorAtZeroAndNormalUp(fit, room);
 }
@@ -106,16 +107,17 @@ TEST(FloorFit, ToleratesDepthNoise) {
 // a small share of what it sees.
 TEST(FloorFit, HorizontalCamerasInAClosedRoom) {
   const TiltedRoom room;
-  const std::vector<PlanePatch> scene = {
-      room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9),
-      room.plane(Vector3d::UnitZ(), Vector3d(0, 0, 2.6), 1e9),
-      room.plane(Vector3d::UnitX(), Vector3d(3, 0, 0), 1e9),
-      room.plane(Vector3d::UnitX(), Vector3d(-2, 0, 0), 1e9),
-      room.plane(Vector3d::UnitY(), Vector3d(0, 2, 0), 1e9),
-      room.plane(Vector3d::UnitY(), Vector3d(0, -2, 0), 1e9)};
+  const std::vector<PlanePatch> scene = {room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9),
+                                         room.plane(Vector3d::UnitZ(), Vector3d(0, 0, 2.6), 1e9),
+                                         room.plane(Vector3d::UnitX(), Vector3d(3, 0, 0), 1e9),
+                                         room.plane(Vector3d::UnitX(), Vector3d(-2, 0, 0), 1e9),
+                                         room.plane(Vector3d::UnitY(), Vector3d(0, 2, 0), 1e9),
+                                         room.plane(Vector3d::UnitY(), Vector3d(0, -2, 0), 1e9)};
   const FloorSamples samples = Sample(scene, room,
-                                      {{{0, 0, 1.0}, {1, 0, 0}}, {{0.3, 0.2, 1.0}, {0, 1, 0}},
-                                       {{0.5, -0.5, 1.0}, {-1, 0.2, 0}}, {{0, 0, 1.0}, {0.3, -1, 0}}},
+                                      {{{0, 0, 1.0}, {1, 0, 0}},
+                                       {{0.3, 0.2, 1.0}, {0, 1, 0}},
+                                       {{0.5, -0.5, 1.0}, {-1, 0.2, 0}},
+                                       {{0, 0, 1.0}, {0.3, -1, 0}}},
                                       0.005);
   const FloorFit fit = FitFloor(samples, SmallCameraConfig());
   ExpectFloorAtZeroAndNormalUp(fit, room);
@@ -126,7 +128,8 @@ TEST(FloorFit, SameSeedSameResult) {
   const TiltedRoom room;
   const std::vector<PlanePatch> scene = {room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9)};
   const FloorSamples samples = Sample(scene, room, HandheldViews(), 0.01);
-  const FloorFit a = FitFloor(samples, SmallCameraConfig()), b = FitFloor(samples, SmallCameraConfig());
+  const FloorFit a = FitFloor(samples, SmallCameraConfig()),
+                 b = FitFloor(samples, SmallCameraConfig());
   EXPECT_TRUE(a.T_map_world.isApprox(b.T_map_world, 0.0));
 }
 

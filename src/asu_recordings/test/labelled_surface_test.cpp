@@ -68,7 +68,9 @@ TEST(LabelledSurface, ClassShares) {
   EXPECT_EQ(counts[ToId(SemanticClass::kChair)], 4u);
   const std::string json = ClassSharesJson(pts);
   EXPECT_NE(json.find("\"voxels\": 10"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"floor\": {\"id\": 2, \"voxels\": 6, \"share\": 0.600000}"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"floor\": {\"id\": 2, \"voxels\": 6, \"share\": 0.600000}"),
+            std::string::npos)
+      << json;
   EXPECT_NE(json.find("\"chair\""), std::string::npos);
   EXPECT_EQ(json.find("\"wall\""), std::string::npos);
   EXPECT_EQ(ClassSharesJson({}), "{\n  \"voxels\": 0,\n  \"classes\": {}\n}\n");

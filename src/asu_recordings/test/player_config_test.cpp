@@ -14,7 +14,8 @@ namespace {
 
 // A 640 x 480 TUM sequence: the camera 1.3 m above a floor 0.5 m below the world origin, whose
 // up is the world's +y (so the map must be rotated and shifted).
-void WriteFloorSequence(const std::string& dir, int n, RecordingFormat format = RecordingFormat::kTum) {
+void WriteFloorSequence(const std::string& dir, int n,
+                        RecordingFormat format = RecordingFormat::kTum) {
   PinholeCamera camera;  // Kinect
   testing::PlanePatch floor;
   floor.n = Vector3d::UnitY();
@@ -88,9 +89,12 @@ TEST(PrepareRecording, ImageSizeMustMatchThePreset) {
   testing::TempDir dir;
   SequenceWriter writer;
   ASSERT_TRUE(writer.open(RecordingFormat::kSevenScenes, dir.str()).ok());
-  ASSERT_TRUE(writer.add(testing::RenderFrame({testing::PlanePatch()}, testing::SmallCamera(),
-                                              testing::LookAlong(Vector3d(0, 0, 1), Vector3d(1, 0, -1),
-                                                                 Vector3d::UnitZ()), 1.0)).ok());
+  ASSERT_TRUE(
+      writer
+          .add(testing::RenderFrame(
+              {testing::PlanePatch()}, testing::SmallCamera(),
+              testing::LookAlong(Vector3d(0, 0, 1), Vector3d(1, 0, -1), Vector3d::UnitZ()), 1.0))
+          .ok());
   ASSERT_TRUE(writer.close().ok());
   PlayerConfig config;
   config.directory = dir.str();
@@ -101,7 +105,7 @@ TEST(PrepareRecording, ImageSizeMustMatchThePreset) {
   config.fx_px = config.fy_px = 131.25;
   config.cx_px = 79.5;
   config.cy_px = 59.5;
-  ASSERT_TRUE(PrepareRecording(config, &rec).ok()) ;
+  ASSERT_TRUE(PrepareRecording(config, &rec).ok());
   EXPECT_EQ(rec.camera.width_px, 160);
   EXPECT_DOUBLE_EQ(rec.camera.fx_px, 131.25);
 }
@@ -177,7 +181,8 @@ TEST(RealTumFrame, FloorFoundUnderTheDesk) {
   for (int v = 225; v < 240; ++v) {
     for (int u = 60; u < 300; u += 4) {
       const float z = f.depth_m.at<float>(v, u);
-      if (!std::isnan(z)) heights.push_back((rec.T_map_world * rec.camera.backProject(u, v, z)).z());
+      if (!std::isnan(z))
+        heights.push_back((rec.T_map_world * rec.camera.backProject(u, v, z)).z());
     }
   }
   ASSERT_GT(heights.size(), 100u);

@@ -20,7 +20,7 @@ using testing::WriteText;
 
 std::vector<RgbdFrame> MakeFrames(int n) {
   const std::vector<testing::PlanePatch> scene = {
-      {Vector3d::UnitZ(), 0.0},                                       // floor
+      {Vector3d::UnitZ(), 0.0},                                            // floor
       {Vector3d::UnitX(), -4.0, Vector3d(4, 0, 1), 10.0, {200, 30, 30}}};  // wall at x = 4
   std::vector<RgbdFrame> frames;
   for (int i = 0; i < n; ++i) {
@@ -31,7 +31,8 @@ std::vector<RgbdFrame> MakeFrames(int n) {
   return frames;
 }
 
-void WriteSequence(RecordingFormat format, const std::string& dir, const std::vector<RgbdFrame>& frames) {
+void WriteSequence(RecordingFormat format, const std::string& dir,
+                   const std::vector<RgbdFrame>& frames) {
   SequenceWriter writer;
   ASSERT_TRUE(writer.open(format, dir).ok());
   for (const RgbdFrame& f : frames) ASSERT_TRUE(writer.add(f).ok());
@@ -47,13 +48,15 @@ void ExpectSameFrame(const RgbdFrame& expected, const RgbdFrame& got, double dep
   for (int v = 0; v < got.depth_m.rows; ++v) {
     for (int u = 0; u < got.depth_m.cols; ++u) {
       const float e = expected.depth_m.at<float>(v, u), g = got.depth_m.at<float>(v, u);
-      if (std::isnan(e) != std::isnan(g) || (!std::isnan(e) && std::abs(e - g) > depth_tol_m)) ++mismatches;
+      if (std::isnan(e) != std::isnan(g) || (!std::isnan(e) && std::abs(e - g) > depth_tol_m))
+        ++mismatches;
     }
   }
   EXPECT_EQ(mismatches, 0);
   EXPECT_EQ(cv::norm(got.rgb, expected.rgb, cv::NORM_INF), 0.0);
   ASSERT_TRUE(got.has_pose);
-  EXPECT_LT((got.T_world_camera.matrix() - expected.T_world_camera.matrix()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((got.T_world_camera.matrix() - expected.T_world_camera.matrix()).cwiseAbs().maxCoeff(),
+            1e-6);
 }
 
 class ReaderRoundTrip : public ::testing::TestWithParam<RecordingFormat> {};
@@ -104,7 +107,8 @@ TEST(TumReader, AssociatesNearestRgbWithinTolerance) {
   ASSERT_EQ(reader->size(), 2u);
   EXPECT_NEAR(reader->stampS(0), frames[0].stamp_s, 1e-6);
   EXPECT_NEAR(reader->stampS(1), frames[2].stamp_s, 1e-6);
-  EXPECT_NE(reader->describe().find("1 depth images without"), std::string::npos) << reader->describe();
+  EXPECT_NE(reader->describe().find("1 depth images without"), std::string::npos)
+      << reader->describe();
 }
 
 TEST(TumReader, FramesOutsideTheGroundTruthHaveNoPose) {
@@ -123,8 +127,8 @@ TEST(TumReader, FramesOutsideTheGroundTruthHaveNoPose) {
 }
 
 TEST(Readers, MissingOrDamagedImageIsAnErrorNamingTheFileAndTheFrameIsUntouched) {
-  for (RecordingFormat format : {RecordingFormat::kTum, RecordingFormat::kRedwood,
-                                 RecordingFormat::kSevenScenes}) {
+  for (RecordingFormat format :
+       {RecordingFormat::kTum, RecordingFormat::kRedwood, RecordingFormat::kSevenScenes}) {
     SCOPED_TRACE(FormatName(format));
     TempDir dir;
     WriteSequence(format, dir.str(), MakeFrames(3));
@@ -221,7 +225,8 @@ TEST(RealTumFrame, DepthScaleGivesPlausibleDepths) {
   }
   cv::Mat depth, rgb;
   ASSERT_TRUE(ReadRgbdImages(dir + "/TUM_depth.png", dir + "/TUM_color.png",
-                             DefaultDepthUnitsPerM(RecordingFormat::kTum), &depth, &rgb).ok());
+                             DefaultDepthUnitsPerM(RecordingFormat::kTum), &depth, &rgb)
+                  .ok());
   EXPECT_EQ(depth.cols, 640);
   EXPECT_EQ(depth.rows, 480);
   std::vector<float> valid;

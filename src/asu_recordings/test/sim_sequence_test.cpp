@@ -42,8 +42,9 @@ TEST_P(SimSequence_, ReadBackAndFloorFound) {
     RgbdFrame f;
     ASSERT_TRUE(rec.reader->read(i, &f).ok());
     ASSERT_TRUE(f.has_pose);
-    EXPECT_LT((f.T_world_camera.matrix() - written.T_world_camera[i].matrix()).cwiseAbs().maxCoeff(),
-              1e-5);
+    EXPECT_LT(
+        (f.T_world_camera.matrix() - written.T_world_camera[i].matrix()).cwiseAbs().maxCoeff(),
+        1e-5);
     int valid = 0;
     for (auto it = f.depth_m.begin<float>(); it != f.depth_m.end<float>(); ++it) {
       if (!std::isnan(*it)) {

@@ -24,7 +24,8 @@ struct PlanePatch {
 };
 
 inline RgbdFrame RenderFrame(const std::vector<PlanePatch>& patches, const PinholeCamera& camera,
-                             const Isometry3d& T_world_camera, double stamp_s, double max_depth_m = 6.0) {
+                             const Isometry3d& T_world_camera, double stamp_s,
+                             double max_depth_m = 6.0) {
   RgbdFrame f;
   f.stamp_s = stamp_s;
   f.T_world_camera = T_world_camera;

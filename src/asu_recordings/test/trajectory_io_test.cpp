@@ -76,7 +76,8 @@ TEST(TumFileList, ParsesAndRejectsExtraColumns) {
 
 TEST(TrajectoryLog, RoundTripAndDamage) {
   TempDir dir;
-  const std::vector<IndexedPose> poses = {{0, SomePose(0.0)}, {1, SomePose(0.5)}, {3, SomePose(1.0)}};
+  const std::vector<IndexedPose> poses = {
+      {0, SomePose(0.0)}, {1, SomePose(0.5)}, {3, SomePose(1.0)}};
   ASSERT_TRUE(WriteTrajectoryLog(dir / "trajectory.log", poses).ok());
   std::vector<IndexedPose> read;
   ASSERT_TRUE(ReadTrajectoryLog(dir / "trajectory.log", &read).ok());

@@ -1,6 +1,7 @@
 // asu_sim_recording --out DIR [--format tum|redwood|7scenes] [--seed N] [--frames N] [--area M2]
-// [--noise none|gaussian|kinect|kinect_v1] [--pitch-deg DOWN (20)]: writes a recording of a generated house in one of
-// the dataset layouts, with known poses and labelled ground truth (see sim_sequence.h).
+// [--noise none|gaussian|kinect|kinect_v1] [--pitch-deg DOWN (20)]: writes a recording of a
+// generated house in one of the dataset layouts, with known poses and labelled ground truth (see
+// sim_sequence.h).
 #include <iostream>
 #include <string>
 

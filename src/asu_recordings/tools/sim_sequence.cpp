@@ -19,7 +19,8 @@ Status SimSequenceConfig::validate() const {
   if (!(step_m > 0.0)) return Status::Error("step_m must be > 0");
   if (!(frame_rate_hz > 0.0)) return Status::Error("frame_rate_hz must be > 0");
   sim::DepthNoiseModel model;
-  if (!sim::DepthNoiseModelFromName(noise, &model)) return Status::Error("unknown noise model " + noise);
+  if (!sim::DepthNoiseModelFromName(noise, &model))
+    return Status::Error("unknown noise model " + noise);
   return Status::Ok();
 }
 
@@ -89,8 +90,8 @@ Status WriteSimSequence(const SimSequenceConfig& config, SimSequence* written) {
   std::ofstream info(config.directory + "/sim_sequence.txt");
   const Eigen::Quaterniond q(config.T_world_map.linear());
   const Vector3d t = config.T_world_map.translation();
-  info << std::setprecision(12) << "# written by asu_sim_recording from asu_sim\nseed " << config.seed
-       << "\nformat " << FormatName(config.format) << "\nframes " << poses.size()
+  info << std::setprecision(12) << "# written by asu_sim_recording from asu_sim\nseed "
+       << config.seed << "\nformat " << FormatName(config.format) << "\nframes " << poses.size()
        << "\nT_world_map " << t.x() << ' ' << t.y() << ' ' << t.z() << ' ' << q.x() << ' ' << q.y()
        << ' ' << q.z() << ' ' << q.w() << "\nscene";
   for (const std::string& line : report) info << ' ' << line;

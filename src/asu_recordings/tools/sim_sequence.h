@@ -21,10 +21,10 @@ struct SimSequenceConfig {
   std::uint32_t seed = 1;
   double floor_area_m2 = 40.0;
   int frames = 60;
-  double step_m = 0.08;           // distance between frames
-  double pitch_down_rad = 0.35;   // 20 deg
-  std::string noise = "kinect";   // asu_sim's depth noise model name
-  double frame_rate_hz = 30.0;    // TUM stamps
+  double step_m = 0.08;          // distance between frames
+  double pitch_down_rad = 0.35;  // 20 deg
+  std::string noise = "kinect";  // asu_sim's depth noise model name
+  double frame_rate_hz = 30.0;   // TUM stamps
   // The recording's world against the simulator's map.
   Isometry3d T_world_map = MakeIsometryRpy(Vector3d(0.7, -1.3, 1.25), 0.35, -0.2, 0.8);
   bool write_ground_truth = true;

@@ -19,9 +19,9 @@
 namespace asu::recordings {
 
 struct FloorFitConfig {
-  int num_frames = 10;         // the first frames that have a pose
-  int frame_stride = 3;        // every n-th of them (spread the views)
-  int pixel_stride = 8;        // every n-th pixel in both directions
+  int num_frames = 10;   // the first frames that have a pose
+  int frame_stride = 3;  // every n-th of them (spread the views)
+  int pixel_stride = 8;  // every n-th pixel in both directions
   double min_depth_m = 0.3;
   double max_depth_m = 4.0;
   int iterations = 400;

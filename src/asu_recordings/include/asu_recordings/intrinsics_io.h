@@ -1,6 +1,6 @@
 // Open3D's camera intrinsics file (camera_intrinsic.json, as its Redwood samples carry it):
-// {"width": W, "height": H, "intrinsic_matrix": [fx, 0, 0, 0, fy, 0, cx, cy, 1]} (column-major 3 x 3).
-// The player uses it when the recording's folder has one and no intrinsics were given.
+// {"width": W, "height": H, "intrinsic_matrix": [fx, 0, 0, 0, fy, 0, cx, cy, 1]} (column-major 3 x
+// 3). The player uses it when the recording's folder has one and no intrinsics were given.
 #pragma once
 
 #include <string>

@@ -15,9 +15,9 @@
 namespace asu::recordings {
 
 struct PlayerConfig {
-  std::string directory;        // required
-  std::string format = "auto";  // auto, tum, redwood, 7scenes
-  double rate = 1.0;            // recording seconds per wall second (> 0)
+  std::string directory;                 // required
+  std::string format = "auto";           // auto, tum, redwood, 7scenes
+  double rate = 1.0;                     // recording seconds per wall second (> 0)
   std::string depth_encoding = "32FC1";  // or 16UC1 (millimetres)
   // Intrinsics preset (CameraPreset); with "default", a camera_intrinsic.json (Open3D's format)
   // in the recording's folder wins over the layout's default.
@@ -34,7 +34,7 @@ struct PlayerConfig {
   std::string map_frame = "map";
   std::string camera_frame = "camera_optical_frame";
   int start_frame = 0;
-  int max_frames = 0;  // 0 = to the end
+  int max_frames = 0;          // 0 = to the end
   double clock_step_s = 0.01;  // /clock period in recording time
   double lead_in_s = 1.0;      // /clock runs this long before the first frame
   // Live mode only: wait (wall time) for this many subscribers of the depth topic before
@@ -43,8 +43,8 @@ struct PlayerConfig {
   int min_subscribers = 0;
   double wait_for_subscribers_s = 30.0;
   bool hold_clock_at_end = true;
-  std::string info_path;  // when set, PreparedRecordingJson is written there
-  Status validate() const;     // names the offending parameter
+  std::string info_path;    // when set, PreparedRecordingJson is written there
+  Status validate() const;  // names the offending parameter
 };
 
 // What a run did with the frames; summary() is one line for logs and the status topic.
@@ -57,10 +57,10 @@ struct PlaybackCounts {
 struct PreparedRecording {
   std::unique_ptr<RecordingReader> reader;
   PinholeCamera camera;
-  std::string camera_source;      // "preset 'NAME'" or the camera_intrinsic.json read
+  std::string camera_source;  // "preset 'NAME'" or the camera_intrinsic.json read
   Isometry3d T_map_world = Isometry3d::Identity();
-  FloorFit floor;                 // floor.message is empty when no fit was run
-  std::string map_source;         // "parameter", "floor fit", "fallback: ...", "identity"
+  FloorFit floor;                  // floor.message is empty when no fit was run
+  std::string map_source;          // "parameter", "floor fit", "fallback: ...", "identity"
   std::size_t first = 0, end = 0;  // frames [first, end) are played
 };
 

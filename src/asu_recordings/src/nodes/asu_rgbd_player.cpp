@@ -18,7 +18,8 @@ namespace {
 
 constexpr char kUsage[] =
     "usage: rosrun asu_recordings asu_rgbd_player _dir:=DIR [_format:=auto|tum|redwood|7scenes]\n"
-    "         [_rate:=1.0] [_depth_encoding:=32FC1|16UC1] [_camera:=default] [_T_map_world:=[...]]\n"
+    "         [_rate:=1.0] [_depth_encoding:=32FC1|16UC1] [_camera:=default] "
+    "[_T_map_world:=[...]]\n"
     "         ... (publishes the recording on the camera topics in simulated time on /clock)\n"
     "       asu_rgbd_player DIR --bag OUT.bag [--format F] [--depth-encoding E] [--camera NAME]\n"
     "         [--fx F --fy F --cx C --cy C] [--start-frame N] [--max-frames N] [--no-floor-fit]\n"
@@ -31,8 +32,7 @@ void LogPrepared(const asu::recordings::PreparedRecording& rec, std::ostream& ou
   out << "asu_rgbd_player: " << rec.reader->describe() << "; playing frames [" << rec.first << ", "
       << rec.end << "); intrinsics " << c.width_px << "x" << c.height_px << " fx " << c.fx_px
       << " fy " << c.fy_px << " cx " << c.cx_px << " cy " << c.cy_px << " (" << rec.camera_source
-      << "); map frame: "
-      << rec.map_source;
+      << "); map frame: " << rec.map_source;
   if (!rec.floor.message.empty()) out << " (" << rec.floor.message << ")";
   const Eigen::Quaterniond q(rec.T_map_world.linear());
   const asu::Vector3d t = rec.T_map_world.translation();

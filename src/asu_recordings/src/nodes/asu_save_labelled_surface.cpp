@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
     ROS_ERROR("asu_save_labelled_surface: %s", s.message().c_str());
     return 1;
   }
-  ROS_INFO("asu_save_labelled_surface: %zu labelled voxels written to %s", points.size(), path.c_str());
+  ROS_INFO("asu_save_labelled_surface: %zu labelled voxels written to %s", points.size(),
+           path.c_str());
   return 0;
 }

@@ -7,7 +7,8 @@
 
 namespace asu::recordings::ros_conv {
 
-Status ToDepthImageMsg(const cv::Mat& depth_m, const std::string& encoding, sensor_msgs::Image* msg) {
+Status ToDepthImageMsg(const cv::Mat& depth_m, const std::string& encoding,
+                       sensor_msgs::Image* msg) {
   if (depth_m.type() != CV_32FC1) return Status::Error("depth image must be CV_32FC1");
   msg->height = depth_m.rows;
   msg->width = depth_m.cols;
@@ -56,9 +57,10 @@ Status MakeFrameMessages(const RgbdFrame& frame, const PreparedRecording& record
   if (frame.depth_m.cols != recording.camera.width_px ||
       frame.depth_m.rows != recording.camera.height_px) {
     return Status::Error("depth image " + frame.depth_path + " is " +
-                         std::to_string(frame.depth_m.cols) + "x" + std::to_string(frame.depth_m.rows) +
-                         ", the recording's first frame " + std::to_string(recording.camera.width_px) +
-                         "x" + std::to_string(recording.camera.height_px));
+                         std::to_string(frame.depth_m.cols) + "x" +
+                         std::to_string(frame.depth_m.rows) + ", the recording's first frame " +
+                         std::to_string(recording.camera.width_px) + "x" +
+                         std::to_string(recording.camera.height_px));
   }
   FrameMessages m;
   if (Status s = ToDepthImageMsg(frame.depth_m, config.depth_encoding, &m.depth); !s.ok()) return s;

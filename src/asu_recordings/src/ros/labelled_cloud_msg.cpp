@@ -20,20 +20,24 @@ bool FindField(const sensor_msgs::PointCloud2& msg, const std::string& name, std
 
 }  // namespace
 
-Status FromSemanticCloudMsg(const sensor_msgs::PointCloud2& msg, std::vector<LabelledPoint>* points) {
+Status FromSemanticCloudMsg(const sensor_msgs::PointCloud2& msg,
+                            std::vector<LabelledPoint>* points) {
   using sensor_msgs::PointField;
   std::uint32_t ox = 0, oy = 0, oz = 0, orgb = 0, olabel = 0, oconf = 0;
-  if (!FindField(msg, "x", PointField::FLOAT32, &ox) || !FindField(msg, "y", PointField::FLOAT32, &oy) ||
+  if (!FindField(msg, "x", PointField::FLOAT32, &ox) ||
+      !FindField(msg, "y", PointField::FLOAT32, &oy) ||
       !FindField(msg, "z", PointField::FLOAT32, &oz) ||
       !FindField(msg, "rgb", PointField::FLOAT32, &orgb) ||
       !FindField(msg, "label", PointField::UINT32, &olabel) ||
       !FindField(msg, "confidence", PointField::FLOAT32, &oconf)) {
-    return Status::Error("semantic cloud: needs float32 x, y, z, rgb, confidence and uint32 label fields");
+    return Status::Error(
+        "semantic cloud: needs float32 x, y, z, rgb, confidence and uint32 label fields");
   }
   if (msg.is_bigendian) return Status::Error("semantic cloud: big-endian data is not supported");
   const std::size_t n = static_cast<std::size_t>(msg.width) * msg.height;
   for (std::uint32_t o : {ox, oy, oz, orgb, olabel, oconf}) {
-    if (o + 4 > msg.point_step) return Status::Error("semantic cloud: a field lies beyond point_step");
+    if (o + 4 > msg.point_step)
+      return Status::Error("semantic cloud: a field lies beyond point_step");
   }
   if (msg.height > 1 && msg.row_step < msg.width * msg.point_step) {
     return Status::Error("semantic cloud: row_step shorter than a row of points");

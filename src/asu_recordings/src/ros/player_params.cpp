@@ -13,40 +13,44 @@ Status LoadPlayerParams(const ros::NodeHandle& nh, PlayerConfig* p) {
   FloorFitConfig& f = p->floor;
   RecordingConfig& r = p->recording;
   int seed = static_cast<int>(f.seed);
-  const bool ok =
-      ReadParam(nh, "dir", &p->directory, &e) && ReadParam(nh, "format", &p->format, &e) &&
-      ReadParam(nh, "rate", &p->rate, &e) && ReadParam(nh, "depth_encoding", &p->depth_encoding, &e) &&
-      ReadParam(nh, "camera", &p->camera, &e) && ReadParam(nh, "fx_px", &p->fx_px, &e) &&
-      ReadParam(nh, "fy_px", &p->fy_px, &e) && ReadParam(nh, "cx_px", &p->cx_px, &e) &&
-      ReadParam(nh, "cy_px", &p->cy_px, &e) &&
-      ReadParam(nh, "depth_units_per_m", &r.depth_units_per_m, &e) &&
-      ReadParam(nh, "frame_rate_hz", &r.frame_rate_hz, &e) &&
-      ReadParam(nh, "max_association_dt_s", &r.max_association_dt_s, &e) &&
-      ReadParam(nh, "max_pose_gap_s", &r.max_pose_gap_s, &e) &&
-      ReadParam(nh, "T_map_world", &p->T_map_world, &e) && ReadParam(nh, "fit_floor", &p->fit_floor, &e) &&
-      ReadParam(nh, "require_floor", &p->require_floor, &e) &&
-      ReadParam(nh, "floor_frames", &f.num_frames, &e) &&
-      ReadParam(nh, "floor_frame_stride", &f.frame_stride, &e) &&
-      ReadParam(nh, "floor_inlier_distance_m", &f.inlier_distance_m, &e) &&
-      ReadParam(nh, "floor_max_tilt_deg", &f.max_tilt_deg, &e) &&
-      ReadParam(nh, "floor_min_camera_height_m", &f.min_camera_height_m, &e) &&
-      ReadParam(nh, "floor_min_inlier_fraction", &f.min_inlier_fraction, &e) &&
-      ReadParam(nh, "floor_seed", &seed, &e) && ReadParam(nh, "map_frame", &p->map_frame, &e) &&
-      ReadParam(nh, "camera_frame", &p->camera_frame, &e) &&
-      ReadParam(nh, "start_frame", &p->start_frame, &e) &&
-      ReadParam(nh, "max_frames", &p->max_frames, &e) &&
-      ReadParam(nh, "clock_step_s", &p->clock_step_s, &e) && ReadParam(nh, "lead_in_s", &p->lead_in_s, &e) &&
-      ReadParam(nh, "min_subscribers", &p->min_subscribers, &e) &&
-      ReadParam(nh, "wait_for_subscribers_s", &p->wait_for_subscribers_s, &e) &&
-      ReadParam(nh, "hold_clock_at_end", &p->hold_clock_at_end, &e) &&
-      ReadParam(nh, "info_path", &p->info_path, &e);
+  const bool ok = ReadParam(nh, "dir", &p->directory, &e) &&
+                  ReadParam(nh, "format", &p->format, &e) && ReadParam(nh, "rate", &p->rate, &e) &&
+                  ReadParam(nh, "depth_encoding", &p->depth_encoding, &e) &&
+                  ReadParam(nh, "camera", &p->camera, &e) &&
+                  ReadParam(nh, "fx_px", &p->fx_px, &e) && ReadParam(nh, "fy_px", &p->fy_px, &e) &&
+                  ReadParam(nh, "cx_px", &p->cx_px, &e) && ReadParam(nh, "cy_px", &p->cy_px, &e) &&
+                  ReadParam(nh, "depth_units_per_m", &r.depth_units_per_m, &e) &&
+                  ReadParam(nh, "frame_rate_hz", &r.frame_rate_hz, &e) &&
+                  ReadParam(nh, "max_association_dt_s", &r.max_association_dt_s, &e) &&
+                  ReadParam(nh, "max_pose_gap_s", &r.max_pose_gap_s, &e) &&
+                  ReadParam(nh, "T_map_world", &p->T_map_world, &e) &&
+                  ReadParam(nh, "fit_floor", &p->fit_floor, &e) &&
+                  ReadParam(nh, "require_floor", &p->require_floor, &e) &&
+                  ReadParam(nh, "floor_frames", &f.num_frames, &e) &&
+                  ReadParam(nh, "floor_frame_stride", &f.frame_stride, &e) &&
+                  ReadParam(nh, "floor_inlier_distance_m", &f.inlier_distance_m, &e) &&
+                  ReadParam(nh, "floor_max_tilt_deg", &f.max_tilt_deg, &e) &&
+                  ReadParam(nh, "floor_min_camera_height_m", &f.min_camera_height_m, &e) &&
+                  ReadParam(nh, "floor_min_inlier_fraction", &f.min_inlier_fraction, &e) &&
+                  ReadParam(nh, "floor_seed", &seed, &e) &&
+                  ReadParam(nh, "map_frame", &p->map_frame, &e) &&
+                  ReadParam(nh, "camera_frame", &p->camera_frame, &e) &&
+                  ReadParam(nh, "start_frame", &p->start_frame, &e) &&
+                  ReadParam(nh, "max_frames", &p->max_frames, &e) &&
+                  ReadParam(nh, "clock_step_s", &p->clock_step_s, &e) &&
+                  ReadParam(nh, "lead_in_s", &p->lead_in_s, &e) &&
+                  ReadParam(nh, "min_subscribers", &p->min_subscribers, &e) &&
+                  ReadParam(nh, "wait_for_subscribers_s", &p->wait_for_subscribers_s, &e) &&
+                  ReadParam(nh, "hold_clock_at_end", &p->hold_clock_at_end, &e) &&
+                  ReadParam(nh, "info_path", &p->info_path, &e);
   if (!ok) return Status::Error(e);
   if (seed < 0) return Status::Error("parameter ~floor_seed must be >= 0");
   f.seed = static_cast<std::uint32_t>(seed);
   return p->validate();
 }
 
-Status ParsePlayerArgs(const std::vector<std::string>& args, PlayerConfig* p, std::string* bag_path) {
+Status ParsePlayerArgs(const std::vector<std::string>& args, PlayerConfig* p,
+                       std::string* bag_path) {
   auto number = [](const std::string& name, const std::string& v, double* out) {
     std::istringstream ss(v);
     std::string rest;
@@ -77,7 +81,10 @@ Status ParsePlayerArgs(const std::vector<std::string>& args, PlayerConfig* p, st
       p->camera = value();
     } else if (a == "--fx" || a == "--fy" || a == "--cx" || a == "--cy") {
       s = number(a, value(), &x);
-      double* field = a == "--fx" ? &p->fx_px : a == "--fy" ? &p->fy_px : a == "--cx" ? &p->cx_px : &p->cy_px;
+      double* field = a == "--fx"   ? &p->fx_px
+                      : a == "--fy" ? &p->fy_px
+                      : a == "--cx" ? &p->cx_px
+                                    : &p->cy_px;
       *field = x;
     } else if (a == "--max-frames" || a == "--start-frame") {
       s = number(a, value(), &x);

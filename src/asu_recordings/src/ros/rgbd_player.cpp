@@ -27,7 +27,8 @@ void RgbdPlayer::publishStatus(const std::string& text) {
 
 void RgbdPlayer::waitForSubscribers() {
   if (config_.min_subscribers <= 0) return;
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.wait_for_subscribers_s);
+  const ros::WallTime deadline =
+      ros::WallTime::now() + ros::WallDuration(config_.wait_for_subscribers_s);
   while (ros::ok() && static_cast<int>(depth_pub_.getNumSubscribers()) < config_.min_subscribers) {
     if (ros::WallTime::now() > deadline) {
       ROS_WARN("asu_rgbd_player: %u of %d subscribers of %s after %.0f s: playing anyway",

@@ -32,8 +32,9 @@ struct Seen {
 std::string Stamp(const ros::Time& t) { return std::to_string(t.toNSec()); }
 
 TEST(PlayerNode, PublishesEveryFrameWithItsPoseFirstAndSkipsABrokenOne) {
-  const std::string dir = (std::filesystem::temp_directory_path() /
-                           ("asu_player_node_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("asu_player_node_" + std::to_string(::getpid())))
+          .string();
   std::filesystem::remove_all(dir);
   const PinholeCamera camera = testing::SmallCamera();
   std::vector<RgbdFrame> frames;
@@ -61,8 +62,8 @@ TEST(PlayerNode, PublishesEveryFrameWithItsPoseFirstAndSkipsABrokenOne) {
         std::lock_guard<std::mutex> lock(seen.m);
         seen.clock_s.push_back(m->clock.toSec());
       });
-  ros::Subscriber tf_sub = nh.subscribe<tf2_msgs::TFMessage>(
-      "/tf", 100, [&](const tf2_msgs::TFMessageConstPtr& m) {
+  ros::Subscriber tf_sub =
+      nh.subscribe<tf2_msgs::TFMessage>("/tf", 100, [&](const tf2_msgs::TFMessageConstPtr& m) {
         note("tf " + Stamp(m->transforms.at(0).header.stamp));
         std::lock_guard<std::mutex> lock(seen.m);
         seen.tf.push_back(m->transforms.at(0));
@@ -78,8 +79,8 @@ TEST(PlayerNode, PublishesEveryFrameWithItsPoseFirstAndSkipsABrokenOne) {
         std::lock_guard<std::mutex> lock(seen.m);
         seen.info.push_back(*m);
       });
-  ros::Subscriber status_sub = nh.subscribe<std_msgs::String>(
-      "player/status", 10, [&](const std_msgs::StringConstPtr& m) {
+  ros::Subscriber status_sub =
+      nh.subscribe<std_msgs::String>("player/status", 10, [&](const std_msgs::StringConstPtr& m) {
         std::lock_guard<std::mutex> lock(seen.m);
         seen.status = m->data;
       });
@@ -104,11 +105,13 @@ TEST(PlayerNode, PublishesEveryFrameWithItsPoseFirstAndSkipsABrokenOne) {
   ASSERT_TRUE(rec.floor.found) << rec.floor.message;
   const Isometry3d T_map_world = rec.T_map_world;
   // The tf and clock subscriptions must be connected too before playing.
-  for (int i = 0; i < 100 && (clock_sub.getNumPublishers() == 0 || tf_sub.getNumPublishers() == 0); ++i) {
+  for (int i = 0; i < 100 && (clock_sub.getNumPublishers() == 0 || tf_sub.getNumPublishers() == 0);
+       ++i) {
     ros::WallDuration(0.05).sleep();
   }
   RgbdPlayer player(nh, config, std::move(rec));
-  for (int i = 0; i < 100 && (clock_sub.getNumPublishers() == 0 || tf_sub.getNumPublishers() == 0); ++i) {
+  for (int i = 0; i < 100 && (clock_sub.getNumPublishers() == 0 || tf_sub.getNumPublishers() == 0);
+       ++i) {
     ros::WallDuration(0.05).sleep();
   }
   const PlaybackCounts counts = player.run();
@@ -128,8 +131,10 @@ TEST(PlayerNode, PublishesEveryFrameWithItsPoseFirstAndSkipsABrokenOne) {
   EXPECT_DOUBLE_EQ(seen.info[0].K[0], camera.fx_px);
   // Every image comes after the pose at its stamp; /clock never runs backwards and reaches it.
   for (const sensor_msgs::Image& d : seen.depth) {
-    const auto img = std::find(seen.events.begin(), seen.events.end(), "depth " + Stamp(d.header.stamp));
-    const auto pose = std::find(seen.events.begin(), seen.events.end(), "tf " + Stamp(d.header.stamp));
+    const auto img =
+        std::find(seen.events.begin(), seen.events.end(), "depth " + Stamp(d.header.stamp));
+    const auto pose =
+        std::find(seen.events.begin(), seen.events.end(), "tf " + Stamp(d.header.stamp));
     ASSERT_NE(pose, seen.events.end());
     EXPECT_LT(pose - seen.events.begin(), img - seen.events.begin());
   }

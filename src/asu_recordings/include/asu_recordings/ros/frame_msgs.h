@@ -16,7 +16,8 @@ namespace asu::recordings::ros_conv {
 
 // CV_32FC1 metres (NaN = none) as "32FC1" (copied) or "16UC1" (millimetres rounded, 0 = none
 // or out of the 16-bit range).
-Status ToDepthImageMsg(const cv::Mat& depth_m, const std::string& encoding, sensor_msgs::Image* msg);
+Status ToDepthImageMsg(const cv::Mat& depth_m, const std::string& encoding,
+                       sensor_msgs::Image* msg);
 // CV_8UC3 R G B as "rgb8".
 Status ToRgbImageMsg(const cv::Mat& rgb, sensor_msgs::Image* msg);
 

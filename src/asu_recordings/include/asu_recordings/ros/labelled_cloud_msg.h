@@ -13,6 +13,7 @@
 
 namespace asu::recordings::ros_conv {
 
-Status FromSemanticCloudMsg(const sensor_msgs::PointCloud2& msg, std::vector<LabelledPoint>* points);
+Status FromSemanticCloudMsg(const sensor_msgs::PointCloud2& msg,
+                            std::vector<LabelledPoint>* points);
 
 }  // namespace asu::recordings::ros_conv

@@ -29,7 +29,8 @@ class RgbdPlayer {
   ros::NodeHandle nh_;
   PlayerConfig config_;
   PreparedRecording rec_;
-  ros::Publisher clock_pub_, tf_pub_, depth_pub_, rgb_pub_, depth_info_pub_, rgb_info_pub_, status_pub_;
+  ros::Publisher clock_pub_, tf_pub_, depth_pub_, rgb_pub_, depth_info_pub_, rgb_info_pub_,
+      status_pub_;
   double sim_start_s_ = 0.0, clock_s_ = 0.0;
   ros::WallTime wall_start_;
 };
