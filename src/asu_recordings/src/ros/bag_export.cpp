@@ -18,6 +18,7 @@ Status WriteRecordingBag(const PlayerConfig& config, const PreparedRecording& re
   try {
     rosbag::Bag bag;
     bag.open(tmp, rosbag::bagmode::Write);
+    bag.setCompression(rosbag::compression::LZ4);  // depth and colour shrink; rosbag play reads it
     for (std::size_t i = rec.first; i < rec.end; ++i) {
       RgbdFrame frame;
       ros_conv::FrameMessages m;
