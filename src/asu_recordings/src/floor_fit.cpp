@@ -150,7 +150,7 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   std::uniform_int_distribution<std::size_t> pick_pool(0, pool.size() - 1);
   auto pick = [&](std::mt19937& r) { return pool[pick_pool(r)]; };
   Plane best;
-  long best_score = -1;
+  long best_score = std::numeric_limits<long>::min();
   int plausible = 0;
   for (int it = 0; it < config.iterations; ++it) {
     const Vector3d& a = pts[pick(rng)];
@@ -178,7 +178,7 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
       best = p;
     }
   }
-  if (best_score < 0) {
+  if (plausible == 0) {
     fit.message = "no floor: no plane within " + std::to_string(config.max_tilt_deg) +
                   " deg of the cameras' up lies below every camera (" + std::to_string(fit.points) +
                   " points)";

@@ -4,6 +4,8 @@
 // (no ROS master needed).
 #include <ros/ros.h>
 
+#include <opencv2/core/utils/logger.hpp>
+
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -79,6 +81,8 @@ int RunBag(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A damaged image is reported once, by the player, with its name; not by OpenCV as well.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   std::vector<std::string> args(argv + 1, argv + argc);
   for (const std::string& a : args) {
     if (a == "-h" || a == "--help") {
