@@ -17,7 +17,8 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
-add_library(asu_ros_common src/ros/conversions.cpp src/ros/frame_diagnostics.cpp)
+add_library(asu_ros_common src/ros/conversions.cpp src/ros/depth_image_conversions.cpp
+            src/ros/frame_diagnostics.cpp)
 target_link_libraries(asu_ros_common ${catkin_LIBRARIES})
 add_dependencies(asu_ros_common ${catkin_EXPORTED_TARGETS})
 
@@ -27,6 +28,7 @@ install(TARGETS asu_ros_common
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(asu_ros_common_test test/conversions_test.cpp)
+  catkin_add_gtest(asu_ros_common_test test/conversions_test.cpp
+                   test/depth_image_conversions_test.cpp)
   target_link_libraries(asu_ros_common_test asu_ros_common ${GTEST_MAIN_LIBRARIES})
 endif()

@@ -2,7 +2,7 @@
 <package format="2">
   <name>asu_ros_common</name>
   <version>0.1.0</version>
-  <description>Helpers shared by the ASU nodes' ROS adapters: typed private-parameter reading that names the parameter, camera_info and transform conversions.</description>
+  <description>Helpers shared by the ASU nodes' ROS adapters: typed private-parameter reading that names the parameter, camera_info and transform conversions, the depth image decoder.</description>
   <maintainer email="dev@asu.local">ASU developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>

@@ -47,8 +47,8 @@ void ExplorationLoop::error(const std::string& what) {
 
 void ExplorationLoop::onFrame(const sim::CameraFrame& frame) {
   ++frames_;
-  const fusion::DepthImageView depth{frame.images.width_px, frame.images.height_px,
-                                     frame.images.depth_m.data()};
+  const DepthImageView depth{frame.images.width_px, frame.images.height_px,
+                             frame.images.depth_m.data()};
   const fusion::ColorImageView color{frame.images.width_px, frame.images.height_px,
                                      frame.images.rgb.data()};
   fusion::IntegrationResult result;
@@ -61,7 +61,7 @@ void ExplorationLoop::onFrame(const sim::CameraFrame& frame) {
   }
   times_.fusion_ms += w.elapsedMs();
   w.restart();
-  occupancy::DepthFrame occ_frame{config_.sim.render.camera, frame.images.depth_m};
+  const occupancy::DepthFrame occ_frame{config_.sim.render.camera, depth};
   // A frame without a usable pixel (the camera at a wall) is valid data, not an error.
   (void)occupancy_.insertFrame(occ_frame, frame.T_map_optical);
   times_.occupancy_ms += w.elapsedMs();

@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
     clean.render(T, &clean_frame);
     AddGroundTruthPoints(clean_frame, cam, T, &gt_cells, &gt_points);
 
-    const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
+    const DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
     const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
     fusion::IntegrationResult result;
     Stopwatch fw;
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
     mesher.update(volume, result.changed_blocks);
     mesh_ms.push_back(mw.elapsedMs());
 
-    occupancy::DepthFrame occ_frame{cam, frame.depth_m};
+    const occupancy::DepthFrame occ_frame{cam, depth};
     Stopwatch ow;
     if (Status s = occ.insertFrame(occ_frame, T); !s.ok()) {
       std::cerr << "frame " << i << ": " << s.message() << "\n";

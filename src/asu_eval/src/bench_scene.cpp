@@ -118,7 +118,7 @@ Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume) {
   for (std::size_t i = 0; i < scene.poses.size(); ++i) {
     const Isometry3d& T_map_optical = scene.poses[i].T_map_optical;
     renderer.render(T_map_optical, &frame);
-    const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
+    const DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
     const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
     fusion::IntegrationResult result;
     if (Status s = integrator.integrate(depth, &color, scene.render.camera, T_map_optical, volume,

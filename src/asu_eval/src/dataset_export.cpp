@@ -360,7 +360,7 @@ Status ExportWithLibrary(const DatasetExportConfig& config, std::uint32_t seed,
     const Isometry3d T_map_fused = pose_error.next(T_map_optical);
     summary->render_seconds += step.elapsedMs() / 1000.0;
     step.restart();
-    const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
+    const DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
     const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
     fusion::IntegrationResult result;
     if (Status s = integrator.integrate(depth, &color, render_config.camera, T_map_fused, &volume,

@@ -27,7 +27,9 @@ MapAgreement InsertBoth(const std::vector<test::Box>& scene, const std::vector<V
     const Isometry3d T = test::LookAt(v.eye, v.target);
     // Half a Kinect's resolution: a 5 cm voxel spans some 40 pixels at 2 m, the regime the fast
     // inserter's one ray per end voxel is made for.
-    const DepthFrame frame = test::RenderBoxes(test::SmallCamera(320, 240), T, scene, max_depth_m);
+    const test::OwnedFrame owned =
+        test::RenderBoxes(test::SmallCamera(320, 240), T, scene, max_depth_m);
+    const DepthFrame frame = owned.view();
     EXPECT_TRUE(fast->insertFrame(frame, T).ok());
     EXPECT_TRUE(InsertFrameWithOctomap(frame, T, config, reference).ok());
   }
@@ -96,7 +98,7 @@ TEST(FastVsOctomap, MirrorEqualsTree) {
   OccupancyMap map{OccupancyConfig()};
   for (const View& v : Orbit(Eigen::Vector3d::Zero(), 1.5, 1.0, 6)) {
     const Isometry3d T = test::LookAt(v.eye, v.target);
-    ASSERT_TRUE(map.insertFrame(test::RenderBoxes(test::SmallCamera(), T, scene), T).ok());
+    ASSERT_TRUE(map.insertFrame(test::RenderBoxes(test::SmallCamera(), T, scene).view(), T).ok());
   }
   std::size_t known = 0;
   for (const auto& [block_key, block] : map.mirror().blocks()) {

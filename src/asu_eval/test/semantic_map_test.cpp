@@ -58,7 +58,7 @@ struct Scan {
   }
   std::vector<BlockIndex> integrate(int i) {
     renderer->render(poses[i].T_map_optical, &frame);
-    const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
+    const DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
     const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
     fusion::IntegrationResult result;
     EXPECT_TRUE(integrator

@@ -52,7 +52,7 @@ struct Survey {
   Status fuse(int i, std::vector<BlockIndex>* changed) {
     const Isometry3d& T_map_optical = scene.poses[i].T_map_optical;
     renderer.render(T_map_optical, &frame);
-    const fusion::DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
+    const DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
     const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
     fusion::IntegrationResult result;
     if (Status s = integrator.integrate(depth, &color, scene.render.camera, T_map_optical, &volume,

@@ -6,11 +6,11 @@ namespace asu::occupancy {
 
 Status DepthFrame::validate() const {
   if (Status s = camera.validate(); !s.ok()) return Status::Error("camera: " + s.message());
-  const std::size_t expected =
-      static_cast<std::size_t>(camera.width_px) * static_cast<std::size_t>(camera.height_px);
-  if (depth_m.size() != expected) {
-    return Status::Error("depth image has " + std::to_string(depth_m.size()) +
-                         " pixels, the camera " + std::to_string(camera.width_px) + "x" +
+  if (depth.depth_m == nullptr) return Status::Error("depth image has no pixels");
+  if (depth.width_px != camera.width_px || depth.height_px != camera.height_px) {
+    return Status::Error("depth image is " + std::to_string(depth.width_px) + "x" +
+                         std::to_string(depth.height_px) + ", the camera " +
+                         std::to_string(camera.width_px) + "x" +
                          std::to_string(camera.height_px));
   }
   return Status::Ok();
@@ -48,13 +48,12 @@ void PixelRaysOf(const DepthFrame& frame, const Isometry3d& T_map_optical, doubl
   rays->clear();
   *counts = PixelCounts();
   const PixelGeometry geometry(frame.camera, T_map_optical, max_range_m);
-  rays->reserve(frame.depth_m.size());
+  rays->reserve(frame.depth.size());
   PixelRay ray;
   const int w = frame.camera.width_px;
   for (int v = 0; v < frame.camera.height_px; ++v) {
     for (int u = 0; u < w; ++u) {
-      if (geometry.ray(u, v, frame.depth_m[static_cast<std::size_t>(v) * w + u], nan_clear_range_m,
-                       &ray, counts)) {
+      if (geometry.ray(u, v, frame.depth.at(u, v), nan_clear_range_m, &ray, counts)) {
         rays->push_back(ray);
       }
     }

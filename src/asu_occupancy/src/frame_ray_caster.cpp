@@ -132,9 +132,7 @@ void FrameRayCaster::compute(const octomap::OcTree& tree, const DepthFrame& fram
   begin(tree, geometry.origin(), keys);
   *counts = PixelCounts();
   const int w = camera.width_px, h = camera.height_px;
-  const auto depth = [&](int u, int v) {
-    return frame.depth_m[static_cast<std::size_t>(v) * w + u];
-  };
+  const auto depth = [&](int u, int v) { return frame.depth.at(u, v); };
   PixelRay ray;
   if (!per_end_voxel_) {
     for (int v = 0; v < h; ++v) {
@@ -179,7 +177,7 @@ void FrameRayCaster::compute(const octomap::OcTree& tree, const DepthFrame& fram
   std::size_t repeated_hits = 0;
   for (int v = 1; v < h - 1; ++v) {
     const bool grid_row = v % grid == 0;
-    const float* row = frame.depth_m.data() + static_cast<std::size_t>(v) * w;
+    const float* row = frame.depth.row(v);
     for (int u = 1; u < w - 1; ++u) {
       if (grid_row && on_grid_column_[u]) continue;
       const float d = row[u];

@@ -187,9 +187,9 @@ TEST(CoarseInfoLayer, IncrementalEqualsBruteForceOverFrames) {
     const double a = 0.45 * i;
     const Isometry3d T = test::LookAt(Eigen::Vector3d(-0.8 + 0.1 * i, 0.2, 1.0),
                                       Eigen::Vector3d(std::cos(a), std::sin(a), 0.4));
-    DepthFrame f = test::RenderBoxes(test::SmallCamera(), T, scene);
+    test::OwnedFrame f = test::RenderBoxes(test::SmallCamera(), T, scene);
     for (float& d : f.depth_m) d += noise(rng);  // values go up and down, classes flip
-    ASSERT_TRUE(map.insertFrame(f, T).ok());
+    ASSERT_TRUE(map.insertFrame(f.view(), T).ok());
     ExpectConsistent(&map, &previous, "frame " + std::to_string(i));
   }
   EXPECT_GT(previous.size(), 1000u);

@@ -23,8 +23,8 @@ KeyCodes CodesOf(const std::vector<octomap::OcTreeKey>& keys) {
 }
 
 // A 1x1 camera whose only pixel looks along the optical axis.
-DepthFrame OnePixel(float depth_m) {
-  DepthFrame f;
+test::OwnedFrame OnePixel(float depth_m) {
+  test::OwnedFrame f;
   f.camera.width_px = f.camera.height_px = 1;
   f.camera.fx_px = f.camera.fy_px = 500.0;
   f.camera.cx_px = f.camera.cy_px = 0.0;
@@ -38,7 +38,7 @@ TEST(SingleRay, CarvesFreeCellsAndMarksTheEndOccupied) {
   OccupancyMap map{OccupancyConfig()};
   const Isometry3d T = test::LookAt(kEye, kEye + Eigen::Vector3d::UnitX());
   InsertStats stats;
-  ASSERT_TRUE(map.insertFrame(OnePixel(1.0f), T, &stats).ok());
+  ASSERT_TRUE(map.insertFrame(OnePixel(1.0f).view(), T, &stats).ok());
   // The end x = 1.0123 m lies in voxel 20; voxels 0..19 of the row are free, nothing else known.
   for (int i = 0; i < 20; ++i) {
     EXPECT_EQ(map.classOf(VoxelIndex(i, 0, 0)), VoxelClass::kFree) << i;
@@ -74,7 +74,7 @@ TEST(SingleRay, CarvesFreeCellsAndMarksTheEndOccupied) {
 TEST(SingleRay, BeyondMaxRangeClearsWithoutEndPoint) {
   OccupancyMap map{OccupancyConfig()};
   const Isometry3d T = test::LookAt(kEye, kEye + Eigen::Vector3d::UnitX());
-  ASSERT_TRUE(map.insertFrame(OnePixel(6.0f), T).ok());
+  ASSERT_TRUE(map.insertFrame(OnePixel(6.0f).view(), T).ok());
   // Cut at 4.5 m: the cut lands in voxel 90 (x = 4.5123), which stays unknown as OctoMap does.
   for (int i = 0; i < 90; ++i) EXPECT_EQ(map.classOf(VoxelIndex(i, 0, 0)), VoxelClass::kFree) << i;
   EXPECT_EQ(map.classOf(VoxelIndex(90, 0, 0)), VoxelClass::kUnknown);
@@ -87,8 +87,9 @@ TEST(SingleRay, InfinitePixelIsAReturnBeyondRange) {
   const Isometry3d T = test::LookAt(kEye, kEye + Eigen::Vector3d::UnitX());
   OccupancyMap far{OccupancyConfig()}, inf{OccupancyConfig()};
   InsertStats stats;
-  ASSERT_TRUE(far.insertFrame(OnePixel(10.0f), T).ok());
-  ASSERT_TRUE(inf.insertFrame(OnePixel(std::numeric_limits<float>::infinity()), T, &stats).ok());
+  ASSERT_TRUE(far.insertFrame(OnePixel(10.0f).view(), T).ok());
+  const float infinity = std::numeric_limits<float>::infinity();
+  ASSERT_TRUE(inf.insertFrame(OnePixel(infinity).view(), T, &stats).ok());
   EXPECT_EQ(stats.pixels.max_range, 1u);
   EXPECT_EQ(inf.numFree(), 90u);
   EXPECT_EQ(inf.numOccupied(), 0u);
@@ -98,14 +99,14 @@ TEST(SingleRay, InfinitePixelIsAReturnBeyondRange) {
 TEST(SingleRay, NanPixelClearsOnlyWhenConfigured) {
   const Isometry3d T = test::LookAt(kEye, kEye + Eigen::Vector3d::UnitX());
   OccupancyMap off{OccupancyConfig()};
-  EXPECT_FALSE(off.insertFrame(OnePixel(std::nanf("")), T).ok());
+  EXPECT_FALSE(off.insertFrame(OnePixel(std::nanf("")).view(), T).ok());
   EXPECT_EQ(off.numNodes(), 0u);
 
   OccupancyConfig config;
   config.nan_clear_range_m = 1.0;
   OccupancyMap on(config);
   InsertStats stats;
-  ASSERT_TRUE(on.insertFrame(OnePixel(std::nanf("")), T, &stats).ok());
+  ASSERT_TRUE(on.insertFrame(OnePixel(std::nanf("")).view(), T, &stats).ok());
   EXPECT_EQ(stats.pixels.cleared, 1u);
   EXPECT_EQ(on.numFree(), 20u);
   EXPECT_EQ(on.numOccupied(), 0u);
@@ -113,13 +114,13 @@ TEST(SingleRay, NanPixelClearsOnlyWhenConfigured) {
 }
 
 TEST(BadDepths, AreSkippedAndCounted) {
-  DepthFrame f = test::RenderBoxes(test::SmallCamera(4, 2), Isometry3d::Identity(), {});
+  test::OwnedFrame f = test::RenderBoxes(test::SmallCamera(4, 2), Isometry3d::Identity(), {});
   const float inf = std::numeric_limits<float>::infinity();
   f.depth_m = {std::nanf(""), inf, -inf, 0.0f, -1.0f, 1.0f, std::nanf(""), -0.0f};
   OccupancyMap map{OccupancyConfig()};
   const Isometry3d T = test::LookAt(kEye, kEye + Eigen::Vector3d::UnitX());
   InsertStats stats;
-  ASSERT_TRUE(map.insertFrame(f, T, &stats).ok());
+  ASSERT_TRUE(map.insertFrame(f.view(), T, &stats).ok());
   EXPECT_EQ(stats.pixels.hit, 1u);
   EXPECT_EQ(stats.pixels.max_range, 1u);  // +inf: REP-118 "too far", a free ray to max range
   EXPECT_EQ(stats.pixels.skipped, 6u);
@@ -128,13 +129,16 @@ TEST(BadDepths, AreSkippedAndCounted) {
   // A frame with no usable pixel and a frame of the wrong size are refused; the map stays.
   const std::size_t nodes = map.numNodes();
   std::fill(f.depth_m.begin(), f.depth_m.end(), std::nanf(""));
-  EXPECT_FALSE(map.insertFrame(f, T).ok());
-  f.depth_m.resize(3, 1.0f);
-  EXPECT_FALSE(map.insertFrame(f, T).ok());
+  EXPECT_FALSE(map.insertFrame(f.view(), T).ok());
+  DepthFrame wrong_size = f.view();
+  wrong_size.depth.width_px = 3;
+  EXPECT_FALSE(map.insertFrame(wrong_size, T).ok());
+  wrong_size.depth = DepthImageView();
+  EXPECT_FALSE(map.insertFrame(wrong_size, T).ok());
   Isometry3d bad = T;
   bad.translation().x() = std::nan("");
   f.depth_m.assign(8, 1.0f);
-  EXPECT_FALSE(map.insertFrame(f, bad).ok());
+  EXPECT_FALSE(map.insertFrame(f.view(), bad).ok());
   EXPECT_EQ(map.numNodes(), nodes);
   EXPECT_EQ(map.numOccupied(), 1u);
 }
@@ -169,7 +173,8 @@ TEST(FrameRayCaster, FrameKeysMatchComputeUpdate) {
       {Eigen::Vector3d(1.011, -0.513, 0.012), Eigen::Vector3d(1.607, 0.409, 0.807)}};
   const Isometry3d T =
       test::LookAt(Eigen::Vector3d(-1.21, 0.13, 1.07), Eigen::Vector3d(1.3, 0.02, 0.4));
-  const DepthFrame frame = test::RenderBoxes(test::SmallCamera(), T, room);
+  const test::OwnedFrame owned = test::RenderBoxes(test::SmallCamera(), T, room);
+  const DepthFrame frame = owned.view();
   octomap::OcTree tree(0.05);
   std::vector<PixelRay> rays;
   PixelCounts counts;

@@ -99,9 +99,9 @@ TEST(Entropy, IncrementalTotalEqualsFullTraversal) {
     const double a = 0.3 * i;
     const Isometry3d T = test::LookAt(Eigen::Vector3d(-1.0 + 0.1 * i, 0.2, 1.1),
                                       Eigen::Vector3d(std::cos(a), std::sin(a), 0.5));
-    DepthFrame f = test::RenderBoxes(test::SmallCamera(), T, scene);
+    test::OwnedFrame f = test::RenderBoxes(test::SmallCamera(), T, scene);
     for (float& d : f.depth_m) d += noise(rng);  // noisy surfaces: values go up and down
-    ASSERT_TRUE(map.insertFrame(f, T).ok());
+    ASSERT_TRUE(map.insertFrame(f.view(), T).ok());
     const EntropyTotals full = EntropyByTraversal(map.tree());
     ASSERT_EQ(map.entropy().known_voxels, full.known_voxels);
     ASSERT_EQ(map.entropy().total_quanta, full.total_quanta) << "frame " << i;

@@ -48,7 +48,8 @@ TEST(OccupancyMap, StopsGrowingAtMaxNodes) {
   for (; i < 20 && refused == 0; ++i) {
     InsertStats stats;
     const Isometry3d T = View(i);
-    ASSERT_TRUE(map.insertFrame(test::RenderBoxes(test::SmallCamera(), T, kRoom), T, &stats).ok());
+    const test::OwnedFrame frame = test::RenderBoxes(test::SmallCamera(), T, kRoom);
+    ASSERT_TRUE(map.insertFrame(frame.view(), T, &stats).ok());
     refused = stats.voxels_refused;
   }
   ASSERT_GT(refused, 0u);
@@ -57,7 +58,8 @@ TEST(OccupancyMap, StopsGrowingAtMaxNodes) {
   for (int j = 0; j < 5; ++j) {
     InsertStats stats;
     const Isometry3d T = View(i + j);
-    ASSERT_TRUE(map.insertFrame(test::RenderBoxes(test::SmallCamera(), T, kRoom), T, &stats).ok());
+    const test::OwnedFrame frame = test::RenderBoxes(test::SmallCamera(), T, kRoom);
+    ASSERT_TRUE(map.insertFrame(frame.view(), T, &stats).ok());
     EXPECT_GT(stats.voxels_refused, 0u);
     EXPECT_GT(stats.updates_applied + stats.updates_skipped, 0u);  // known voxels still updated
   }
@@ -67,10 +69,11 @@ TEST(OccupancyMap, StopsGrowingAtMaxNodes) {
 TEST(OccupancyMap, InsertStatsDescribeTheFrame) {
   OccupancyMap map{OccupancyConfig()};
   const Isometry3d T = View(0);
-  const DepthFrame frame = test::RenderBoxes(test::SmallCamera(), T, kRoom);
+  const test::OwnedFrame owned = test::RenderBoxes(test::SmallCamera(), T, kRoom);
+  const DepthFrame frame = owned.view();
   InsertStats stats;
   ASSERT_TRUE(map.insertFrame(frame, T, &stats).ok());
-  EXPECT_EQ(stats.pixels.hit + stats.pixels.max_range + stats.pixels.skipped, frame.depth_m.size());
+  EXPECT_EQ(stats.pixels.hit + stats.pixels.max_range + stats.pixels.skipped, frame.depth.size());
   EXPECT_EQ(stats.updates_applied, stats.hit_voxels + stats.free_voxels);  // all new
   EXPECT_EQ(map.numOccupied(), stats.hit_voxels);
   EXPECT_EQ(map.numFree(), stats.free_voxels);

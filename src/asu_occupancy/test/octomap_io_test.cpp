@@ -22,7 +22,7 @@ std::unique_ptr<OccupancyMap> SomeMap() {
   for (int i = 0; i < 3; ++i) {
     const Isometry3d T =
         test::LookAt(Eigen::Vector3d(-1.0, -0.5 + 0.4 * i, 1.0), Eigen::Vector3d(1.0, 0.0, 0.4));
-    EXPECT_TRUE(map->insertFrame(test::RenderBoxes(test::SmallCamera(), T, scene), T).ok());
+    EXPECT_TRUE(map->insertFrame(test::RenderBoxes(test::SmallCamera(), T, scene).view(), T).ok());
   }
   return map;
 }

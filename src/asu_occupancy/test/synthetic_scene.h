@@ -16,6 +16,16 @@ struct Box {
   Eigen::Vector3d min_m, max_m;
 };
 
+// A depth frame with its own pixels (a DepthFrame only views them): camera.width_px x
+// camera.height_px values, row-major.
+struct OwnedFrame {
+  PinholeCamera camera;
+  std::vector<float> depth_m;
+  DepthFrame view() const {
+    return DepthFrame{camera, DepthImageView{camera.width_px, camera.height_px, depth_m.data()}};
+  }
+};
+
 // T_map_optical of a camera at eye looking at target, z up in the map.
 inline Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   const Eigen::Vector3d forward = (target - eye).normalized();
@@ -41,9 +51,9 @@ inline PinholeCamera SmallCamera(int width_px = 160, int height_px = 120) {
 
 // Depth of the nearest box surface along each pixel's ray (slab test); NaN where nothing is hit
 // or the depth exceeds max_depth_m.
-inline DepthFrame RenderBoxes(const PinholeCamera& camera, const Isometry3d& T_map_optical,
+inline OwnedFrame RenderBoxes(const PinholeCamera& camera, const Isometry3d& T_map_optical,
                               const std::vector<Box>& boxes, double max_depth_m = 10.0) {
-  DepthFrame frame;
+  OwnedFrame frame;
   frame.camera = camera;
   frame.depth_m.assign(static_cast<std::size_t>(camera.width_px) * camera.height_px,
                        std::numeric_limits<float>::quiet_NaN());

@@ -20,6 +20,7 @@
 #include <memory>
 #include <vector>
 
+#include "asu_core/depth_image.h"
 #include "asu_core/pinhole_camera.h"
 #include "asu_core/status.h"
 #include "asu_core/transform.h"
@@ -28,13 +29,8 @@
 
 namespace asu::fusion {
 
-// A depth image in metres along the optical axis, row-major, width x height. NaN, infinite, zero
-// and negative values are invalid and skipped. The integrator does not own the pixels.
-struct DepthImageView {
-  int width_px = 0;
-  int height_px = 0;
-  const float* depth_m = nullptr;
-};
+// Depth: asu_core's DepthImageView (metres; NaN, infinite, zero and negative values are invalid
+// and skipped). The integrator does not own the pixels.
 
 // An RGB image registered to the depth image (same size), 3 bytes per pixel R G B, row-major.
 struct ColorImageView {

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <string>
 
 #include "asu_fusion/surface_points.h"
@@ -29,49 +28,7 @@ Status CheckLayout(const sensor_msgs::Image& msg, std::size_t bytes_per_pixel) {
   return Status::Ok();
 }
 
-constexpr bool kHostBigEndian = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
-
-template <typename T>
-T ReadPixel(const std::uint8_t* p, bool swap) {
-  std::uint8_t bytes[sizeof(T)];
-  std::memcpy(bytes, p, sizeof(T));
-  if (swap) {
-    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-  }
-  T value;
-  std::memcpy(&value, bytes, sizeof(T));
-  return value;
-}
-
 }  // namespace
-
-Status DepthFromImageMsg(const sensor_msgs::Image& msg, std::vector<float>* depth_m) {
-  const bool is_float = msg.encoding == "32FC1";
-  const bool is_mm = msg.encoding == "16UC1";
-  if (!is_float && !is_mm) {
-    return Status::Error("depth encoding '" + msg.encoding +
-                         "' is not supported (32FC1 metres, 16UC1 millimetres)");
-  }
-  if (Status s = CheckLayout(msg, is_float ? 4 : 2); !s.ok())
-    return Status::Error("depth " + s.message());
-  const bool swap = (msg.is_bigendian != 0) != kHostBigEndian;
-  depth_m->resize(static_cast<std::size_t>(msg.width) * msg.height);
-  for (std::uint32_t v = 0; v < msg.height; ++v) {
-    const std::uint8_t* row = msg.data.data() + static_cast<std::size_t>(v) * msg.step;
-    float* out = depth_m->data() + static_cast<std::size_t>(v) * msg.width;
-    if (is_float && !swap) {
-      std::memcpy(out, row, msg.width * sizeof(float));
-    } else if (is_float) {
-      for (std::uint32_t u = 0; u < msg.width; ++u) out[u] = ReadPixel<float>(row + 4 * u, true);
-    } else {
-      for (std::uint32_t u = 0; u < msg.width; ++u) {
-        const std::uint16_t mm = ReadPixel<std::uint16_t>(row + 2 * u, swap);
-        out[u] = mm == 0 ? std::numeric_limits<float>::quiet_NaN() : 0.001f * mm;
-      }
-    }
-  }
-  return Status::Ok();
-}
 
 Status ColorFromImageMsg(const sensor_msgs::Image& msg, std::vector<std::uint8_t>* rgb) {
   const bool is_rgb = msg.encoding == "rgb8";

@@ -9,6 +9,7 @@
 #include "asu_fusion/ros/fusion_msg_conversions.h"
 #include "asu_fusion/volume_io.h"
 #include "asu_ros_common/ros/conversions.h"
+#include "asu_ros_common/ros/depth_image_conversions.h"
 
 namespace asu::fusion {
 
@@ -91,7 +92,7 @@ void FusionServer::onFrame(const Image::ConstPtr& depth, const Image::ConstPtr& 
     return dropFrame(FrameProblem::kSizeMismatch, "colour image is " + size_of(*rgb) +
                                                       " but camera_info says " + size_of(*info));
   }
-  if (Status s = DepthFromImageMsg(*depth, &depth_m_); !s.ok()) {
+  if (Status s = ros_common::DepthImageFromMsg(*depth, &depth_); !s.ok()) {
     return dropFrame(FrameProblem::kBadEncoding, s.message());
   }
   if (Status s = ColorFromImageMsg(*rgb, &rgb_); !s.ok()) {
@@ -111,10 +112,9 @@ void FusionServer::onFrame(const Image::ConstPtr& depth, const Image::ConstPtr& 
   }
 
   const Stopwatch watch;
-  const DepthImageView depth_view{camera.width_px, camera.height_px, depth_m_.data()};
   const ColorImageView color_view{camera.width_px, camera.height_px, rgb_.data()};
   IntegrationResult result;
-  if (Status s = integrator_.integrate(depth_view, &color_view, camera, T_map_optical,
+  if (Status s = integrator_.integrate(depth_.view(), &color_view, camera, T_map_optical,
                                        volume_.get(), &result);
       !s.ok()) {
     return dropFrame(FrameProblem::kIntegrationFailed, s.message());

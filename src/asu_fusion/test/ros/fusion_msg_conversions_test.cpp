@@ -25,47 +25,20 @@ sensor_msgs::Image MakeImage(const std::string& encoding, std::uint32_t w, std::
   return m;
 }
 
-TEST(FusionMsgConversions, DepthIn32FC1MetresWithRowPadding) {
-  sensor_msgs::Image m = MakeImage("32FC1", 3, 2, 4, 4);
-  const float values[2][3] = {{1.5f, NAN, 0.0f}, {-1.0f, 2.25f, 4.0f}};
-  for (int v = 0; v < 2; ++v) std::memcpy(&m.data[v * m.step], values[v], sizeof(values[v]));
-  std::vector<float> depth;
-  ASSERT_TRUE(DepthFromImageMsg(m, &depth).ok());
-  ASSERT_EQ(depth.size(), 6u);
-  EXPECT_FLOAT_EQ(depth[0], 1.5f);
-  EXPECT_TRUE(std::isnan(depth[1]));
-  EXPECT_FLOAT_EQ(depth[3], -1.0f);
-  EXPECT_FLOAT_EQ(depth[4], 2.25f);
-}
+// Depth images: asu_ros_common's depth_image_conversions_test.cpp.
 
-TEST(FusionMsgConversions, DepthIn16UC1MillimetresLittleAndBigEndian) {
-  sensor_msgs::Image m = MakeImage("16UC1", 2, 1, 2);
-  m.data = {0xC4, 0x09, 0x00, 0x00};  // 2500 mm, 0 = no return
-  std::vector<float> depth;
-  ASSERT_TRUE(DepthFromImageMsg(m, &depth).ok());
-  EXPECT_FLOAT_EQ(depth[0], 2.5f);
-  EXPECT_TRUE(std::isnan(depth[1]));
-  m.is_bigendian = 1;
-  m.data = {0x09, 0xC4, 0x01, 0xF4};  // 2500 mm, 500 mm
-  ASSERT_TRUE(DepthFromImageMsg(m, &depth).ok());
-  EXPECT_FLOAT_EQ(depth[0], 2.5f);
-  EXPECT_FLOAT_EQ(depth[1], 0.5f);
-}
-
-TEST(FusionMsgConversions, BadImagesAreErrorsNamingTheProblem) {
-  std::vector<float> depth;
-  const Status enc = DepthFromImageMsg(MakeImage("rgb8", 2, 2, 3), &depth);
-  ASSERT_FALSE(enc.ok());
-  EXPECT_NE(enc.message().find("rgb8"), std::string::npos);
-  sensor_msgs::Image short_data = MakeImage("32FC1", 4, 4, 4);
-  short_data.data.resize(10);
-  EXPECT_FALSE(DepthFromImageMsg(short_data, &depth).ok());
-  sensor_msgs::Image small_step = MakeImage("32FC1", 4, 4, 4);
-  small_step.step = 8;
-  EXPECT_FALSE(DepthFromImageMsg(small_step, &depth).ok());
+TEST(FusionMsgConversions, BadColourImagesAreErrorsNamingTheProblem) {
   std::vector<std::uint8_t> rgb;
-  EXPECT_FALSE(ColorFromImageMsg(MakeImage("mono8", 2, 2, 1), &rgb).ok());
-  EXPECT_FALSE(DepthFromImageMsg(MakeImage("32FC1", 0, 0, 4), &depth).ok());
+  const Status enc = ColorFromImageMsg(MakeImage("mono8", 2, 2, 1), &rgb);
+  ASSERT_FALSE(enc.ok());
+  EXPECT_NE(enc.message().find("mono8"), std::string::npos);
+  sensor_msgs::Image short_data = MakeImage("rgb8", 4, 4, 3);
+  short_data.data.resize(10);
+  EXPECT_FALSE(ColorFromImageMsg(short_data, &rgb).ok());
+  sensor_msgs::Image small_step = MakeImage("bgr8", 4, 4, 3);
+  small_step.step = 8;
+  EXPECT_FALSE(ColorFromImageMsg(small_step, &rgb).ok());
+  EXPECT_FALSE(ColorFromImageMsg(MakeImage("rgb8", 0, 0, 3), &rgb).ok());
 }
 
 TEST(FusionMsgConversions, ColourBgrIsSwappedToRgb) {

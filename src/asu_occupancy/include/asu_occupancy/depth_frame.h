@@ -11,6 +11,7 @@
 
 #include <octomap/octomap_types.h>
 
+#include "asu_core/depth_image.h"
 #include "asu_core/pinhole_camera.h"
 #include "asu_core/status.h"
 #include "asu_core/transform.h"
@@ -19,11 +20,12 @@ namespace asu::occupancy {
 
 struct DepthFrame {
   PinholeCamera camera;
-  // Row-major, width_px x height_px, metres along the optical axis (REP-118). NaN, infinite,
-  // zero and negative values carry no return.
-  std::vector<float> depth_m;
+  // The camera's width_px x height_px pixels, metres along the optical axis (REP-118), owned
+  // elsewhere (a decoder's or renderer's buffer). NaN, infinite, zero and negative values carry
+  // no return.
+  DepthImageView depth;
 
-  // Camera valid and the image size matching it.
+  // Camera valid, pixels present and the image size matching the camera.
   Status validate() const;
 };
 

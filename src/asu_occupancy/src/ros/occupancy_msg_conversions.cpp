@@ -5,49 +5,17 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <string>
 
 #include "asu_occupancy/occupancy_entropy.h"
 #include "asu_occupancy/octomap_io.h"
 #include "asu_ros_common/ros/conversions.h"
+#include "asu_ros_common/ros/depth_image_conversions.h"
 
 namespace asu::occupancy::ros_conv {
-namespace {
-
-bool HostIsBigEndian() {
-  const std::uint16_t one = 1;
-  unsigned char first;
-  std::memcpy(&first, &one, 1);
-  return first == 0;
-}
-
-// Reads pixel (u, v) of a row-major image as T, swapping bytes when the image's endianness
-// differs from the host's.
-template <typename T>
-T ReadPixel(const sensor_msgs::Image& image, int u, int v, bool swap) {
-  unsigned char bytes[sizeof(T)];
-  std::memcpy(bytes, image.data.data() + static_cast<std::size_t>(v) * image.step + u * sizeof(T),
-              sizeof(T));
-  if (swap) {
-    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-  }
-  T value;
-  std::memcpy(&value, bytes, sizeof(T));
-  return value;
-}
-
-}  // namespace
 
 Status FromDepthImage(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
-                      DepthFrame* frame) {
-  namespace enc = sensor_msgs::image_encodings;
-  const bool metres = image.encoding == enc::TYPE_32FC1;
-  const bool millimetres = image.encoding == enc::TYPE_16UC1 || image.encoding == enc::MONO16;
-  if (!metres && !millimetres) {
-    return Status::Error("unsupported depth encoding '" + image.encoding +
-                         "' (32FC1 metres or 16UC1 millimetres)");
-  }
+                      DepthImage* pixels, DepthFrame* frame) {
   PinholeCamera camera;
   if (Status s = ros_common::CameraFromCameraInfo(info, &camera); !s.ok()) return s;
   if (image.width != info.width || image.height != info.height) {
@@ -55,33 +23,9 @@ Status FromDepthImage(const sensor_msgs::Image& image, const sensor_msgs::Camera
                          std::to_string(image.height) + ", camera_info " +
                          std::to_string(info.width) + "x" + std::to_string(info.height));
   }
-  const std::size_t pixel_bytes = metres ? 4 : 2;
-  if (image.step < image.width * pixel_bytes ||
-      image.data.size() < static_cast<std::size_t>(image.step) * image.height) {
-    return Status::Error("depth image data is truncated (step " + std::to_string(image.step) +
-                         ", " + std::to_string(image.data.size()) + " bytes)");
-  }
-  const bool swap = (image.is_bigendian != 0) != HostIsBigEndian();
+  if (Status s = ros_common::DepthImageFromMsg(image, pixels); !s.ok()) return s;
   frame->camera = camera;
-  frame->depth_m.resize(static_cast<std::size_t>(image.width) * image.height);
-  float* out = frame->depth_m.data();
-  if (metres && !swap) {
-    for (std::uint32_t v = 0; v < image.height; ++v, out += image.width) {
-      std::memcpy(out, image.data.data() + static_cast<std::size_t>(v) * image.step,
-                  image.width * sizeof(float));
-    }
-    return Status::Ok();
-  }
-  for (int v = 0; v < static_cast<int>(image.height); ++v) {
-    for (int u = 0; u < static_cast<int>(image.width); ++u) {
-      if (metres) {
-        *out++ = ReadPixel<float>(image, u, v, swap);
-      } else {
-        const std::uint16_t mm = ReadPixel<std::uint16_t>(image, u, v, swap);
-        *out++ = mm == 0 ? std::numeric_limits<float>::quiet_NaN() : mm * 0.001f;
-      }
-    }
-  }
+  frame->depth = pixels->view();
   return Status::Ok();
 }
 
@@ -131,7 +75,7 @@ void ToDistanceImageMsg(const DistanceField& field, sensor_msgs::Image* msg) {
   msg->width = static_cast<std::uint32_t>(field.geometry.width);
   msg->height = static_cast<std::uint32_t>(field.geometry.height);
   msg->step = msg->width * sizeof(float);
-  msg->is_bigendian = HostIsBigEndian();
+  msg->is_bigendian = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__ ? 1 : 0;
   msg->data.resize(field.distance_m.size() * sizeof(float));
   if (!field.distance_m.empty()) {
     std::memcpy(msg->data.data(), field.distance_m.data(), msg->data.size());

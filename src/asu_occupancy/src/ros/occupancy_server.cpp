@@ -36,7 +36,7 @@ void OccupancyServer::onFrame(const sensor_msgs::ImageConstPtr& depth,
                               const sensor_msgs::CameraInfoConstPtr& info) {
   const ros::Time stamp = depth->header.stamp;
   diagnostics_.frameReceived();
-  if (Status s = ros_conv::FromDepthImage(*depth, *info, &frame_); !s.ok()) {
+  if (Status s = ros_conv::FromDepthImage(*depth, *info, &depth_, &frame_); !s.ok()) {
     drop(FrameProblem::kBadImage, s.message(), stamp);
     return;
   }

@@ -34,13 +34,16 @@ sensor_msgs::Image DepthImage32(const std::vector<float>& depths, int w, int h) 
 }
 
 TEST(DepthImageConversion, Accepts32FC1And16UC1) {
+  DepthImage pixels;
   DepthFrame frame;
   ASSERT_TRUE(ros_conv::FromDepthImage(DepthImage32({1.5f, NAN, 2.0f, 0.0f, 3.0f, 4.0f}, 3, 2),
-                                       Info(3, 2), &frame)
+                                       Info(3, 2), &pixels, &frame)
                   .ok());
-  ASSERT_EQ(frame.depth_m.size(), 6u);
-  EXPECT_FLOAT_EQ(frame.depth_m[0], 1.5f);
-  EXPECT_TRUE(std::isnan(frame.depth_m[1]));
+  ASSERT_EQ(frame.depth.size(), 6u);
+  EXPECT_EQ(frame.depth.depth_m, pixels.depth_m.data());  // the frame views the decoded pixels
+  EXPECT_FLOAT_EQ(frame.depth.at(0, 0), 1.5f);
+  EXPECT_TRUE(std::isnan(frame.depth.at(1, 0)));
+  EXPECT_FLOAT_EQ(frame.depth.at(1, 1), 3.0f);
   EXPECT_EQ(frame.camera.width_px, 3);
   EXPECT_DOUBLE_EQ(frame.camera.fx_px, 100.0);
   EXPECT_DOUBLE_EQ(frame.camera.cx_px, 1.0);
@@ -52,30 +55,35 @@ TEST(DepthImageConversion, Accepts32FC1And16UC1) {
   mm.step = 6;  // padded rows
   mm.is_bigendian = 1;
   mm.data = {0x05, 0xDC, 0x00, 0x00, 0xFF, 0xFF};  // 1500 mm, 0 (no return), padding
-  ASSERT_TRUE(ros_conv::FromDepthImage(mm, Info(2, 1), &frame).ok());
-  EXPECT_FLOAT_EQ(frame.depth_m[0], 1.5f);
-  EXPECT_TRUE(std::isnan(frame.depth_m[1]));
+  ASSERT_TRUE(ros_conv::FromDepthImage(mm, Info(2, 1), &pixels, &frame).ok());
+  EXPECT_FLOAT_EQ(frame.depth.at(0, 0), 1.5f);
+  EXPECT_TRUE(std::isnan(frame.depth.at(1, 0)));
+  // mono16 is 16UC1 under another name.
+  mm.encoding = sensor_msgs::image_encodings::MONO16;
+  ASSERT_TRUE(ros_conv::FromDepthImage(mm, Info(2, 1), &pixels, &frame).ok());
+  EXPECT_FLOAT_EQ(frame.depth.at(0, 0), 1.5f);
 }
 
 TEST(DepthImageConversion, RejectsBadImages) {
+  DepthImage pixels;
   DepthFrame frame;
   sensor_msgs::Image img = DepthImage32(std::vector<float>(6, 1.0f), 3, 2);
-  EXPECT_TRUE(ros_conv::FromDepthImage(img, Info(3, 2), &frame).ok());
-  EXPECT_FALSE(ros_conv::FromDepthImage(img, Info(4, 2), &frame).ok());  // size mismatch
+  EXPECT_TRUE(ros_conv::FromDepthImage(img, Info(3, 2), &pixels, &frame).ok());
+  EXPECT_FALSE(ros_conv::FromDepthImage(img, Info(4, 2), &pixels, &frame).ok());  // size mismatch
   sensor_msgs::Image rgb = img;
   rgb.encoding = sensor_msgs::image_encodings::RGB8;
-  const Status s = ros_conv::FromDepthImage(rgb, Info(3, 2), &frame);
+  const Status s = ros_conv::FromDepthImage(rgb, Info(3, 2), &pixels, &frame);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("encoding"), std::string::npos);
   sensor_msgs::Image cut = img;
   cut.data.resize(20);
-  EXPECT_FALSE(ros_conv::FromDepthImage(cut, Info(3, 2), &frame).ok());
+  EXPECT_FALSE(ros_conv::FromDepthImage(cut, Info(3, 2), &pixels, &frame).ok());
   sensor_msgs::Image narrow = img;
   narrow.step = 8;
-  EXPECT_FALSE(ros_conv::FromDepthImage(narrow, Info(3, 2), &frame).ok());
+  EXPECT_FALSE(ros_conv::FromDepthImage(narrow, Info(3, 2), &pixels, &frame).ok());
   sensor_msgs::CameraInfo no_k = Info(3, 2);
   no_k.K[0] = 0.0;
-  EXPECT_FALSE(ros_conv::FromDepthImage(img, no_k, &frame).ok());
+  EXPECT_FALSE(ros_conv::FromDepthImage(img, no_k, &pixels, &frame).ok());
 }
 
 TEST(OctomapMsg, RoundTrip) {

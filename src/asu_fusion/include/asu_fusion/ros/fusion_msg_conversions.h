@@ -21,9 +21,7 @@
 
 namespace asu::fusion {
 
-// REP-118 depth: 32FC1 metres (copied) or 16UC1 millimetres (0 = no return -> NaN). Row padding
-// and big-endian data are handled; any other encoding is an error.
-Status DepthFromImageMsg(const sensor_msgs::Image& msg, std::vector<float>* depth_m);
+// Depth images: asu_ros_common/ros/depth_image_conversions.h (the decoder of every node).
 // Colour: rgb8 or bgr8, returned as R G B per pixel; any other encoding is an error.
 Status ColorFromImageMsg(const sensor_msgs::Image& msg, std::vector<std::uint8_t>* rgb);
 // camera_info and transforms: asu_ros_common/ros/conversions.h.

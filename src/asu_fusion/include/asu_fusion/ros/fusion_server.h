@@ -85,7 +85,7 @@ class FusionServer {
 
   FusionDiagnostics diagnostics_;
   asu_msgs::FusionStatus status_;
-  std::vector<float> depth_m_;  // scratch, reused across frames
+  DepthImage depth_;  // scratch, reused across frames
   std::vector<std::uint8_t> rgb_;
 };
 

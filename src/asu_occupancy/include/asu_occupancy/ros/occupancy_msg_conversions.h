@@ -23,10 +23,11 @@
 
 namespace asu::occupancy::ros_conv {
 
-// A depth image (32FC1 metres or 16UC1 millimetres, REP-118; 16UC1 0 = no return) with its
-// camera. Errors: unsupported encoding, size differing from camera_info, truncated data.
+// A depth image with its camera: the pixels decoded into *pixels by asu_ros_common's
+// DepthImageFromMsg (32FC1 metres; 16UC1 and mono16 millimetres, 0 = no return), *frame viewing
+// them. Errors: those of the decoder and of camera_info, a size differing from camera_info.
 Status FromDepthImage(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
-                      DepthFrame* frame);
+                      DepthImage* pixels, DepthFrame* frame);
 
 // The binary stream of octomap_msgs::binaryMapToMsg; header left to the caller.
 void ToOctomapMsg(const octomap::OcTree& tree, asu_msgs::Octomap* msg);

@@ -58,7 +58,8 @@ class OccupancyServer {
   ros::Publisher grid_pub_, distance_pub_, frontier_pub_, info_pub_, octomap_pub_, status_pub_;
   ros::ServiceServer save_srv_;
   OccupancyDiagnostics diagnostics_;
-  DepthFrame frame_;  // reused between frames
+  DepthImage depth_;  // decoded pixels, reused between frames
+  DepthFrame frame_;  // views depth_
   std::uint64_t frames_inserted_ = 0, frames_dropped_ = 0;
   double insert_ms_last_ = 0.0;
   std::string last_error_;
