@@ -14,11 +14,12 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
-add_library(asu_core src/class_catalog.cpp src/pinhole_camera.cpp src/transform.cpp)
+add_library(asu_core src/class_catalog.cpp src/distance_transform.cpp src/grid_2d.cpp
+            src/pinhole_camera.cpp src/transform.cpp)
 target_include_directories(asu_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(asu_core_test test/class_catalog_test.cpp test/transform_test.cpp
-                   test/voxel_grid_test.cpp)
+  catkin_add_gtest(asu_core_test test/class_catalog_test.cpp test/grid_2d_test.cpp
+                   test/transform_test.cpp test/voxel_grid_test.cpp)
   target_link_libraries(asu_core_test asu_core ${GTEST_MAIN_LIBRARIES})
 endif()

@@ -5,28 +5,25 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS asu_core asu_occupancy)
+# The core needs asu_core only (its 2-D grid types included): no OctoMap. The ROS adapter below
+# takes asu_occupancy's message conversions.
+find_package(catkin REQUIRED COMPONENTS asu_core)
 find_package(Eigen3 REQUIRED)
-find_package(octomap REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asu_planner
-  CATKIN_DEPENDS asu_core asu_occupancy
+  CATKIN_DEPENDS asu_core
   DEPENDS EIGEN3
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 # ROS-free core (src/*.cpp): entropy map, view scoring field, NBV, A*, follower, the loop.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(asu_planner ${CORE_SOURCES})
-# asu_occupancy exports its ROS adapter too (asu_planner_ros uses its conversions): the core
-# links the ROS-free library only.
-set(ASU_PLANNER_CORE_LIBS ${catkin_LIBRARIES})
-list(FILTER ASU_PLANNER_CORE_LIBS EXCLUDE REGEX "asu_occupancy_ros")
-target_link_libraries(asu_planner ${ASU_PLANNER_CORE_LIBS})
+target_link_libraries(asu_planner ${catkin_LIBRARIES})
 
 # Command-line tools (ROS-free): one executable per tools/*.cpp, named asu_planner_<file>.
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS tools/*.cpp)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <limits>
 
-#include "asu_occupancy/distance_transform.h"
 #include "asu_occupancy/octree_keys.h"
 
 namespace asu::occupancy {
@@ -17,33 +16,6 @@ std::int8_t CellValue(std::uint16_t occupied, std::uint16_t free) {
 }
 
 }  // namespace
-
-bool GridGeometry::indexOf(double x_m, double y_m, std::size_t* index) const {
-  if (!std::isfinite(x_m) || !std::isfinite(y_m)) return false;
-  const double fx = std::floor(x_m / resolution_m) - min_ix;
-  const double fy = std::floor(y_m / resolution_m) - min_iy;
-  if (fx < 0 || fy < 0 || fx >= width || fy >= height) return false;
-  *index = static_cast<std::size_t>(fy) * width + static_cast<std::size_t>(fx);
-  return true;
-}
-
-float DistanceField::distanceAtM(double x_m, double y_m) const {
-  std::size_t i;
-  if (!geometry.indexOf(x_m, y_m, &i)) return std::numeric_limits<float>::quiet_NaN();
-  return distance_m[i];
-}
-
-DistanceField DistanceFieldOf(const ObstacleGrid& grid) {
-  DistanceField field;
-  field.geometry = grid.geometry;
-  std::vector<std::uint8_t> obstacle(grid.cells.size());
-  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = grid.cells[i] == kCellOccupied;
-  field.distance_m =
-      EuclideanDistanceTransform(grid.geometry.width, grid.geometry.height, obstacle);
-  const float s = static_cast<float>(grid.geometry.resolution_m);
-  for (float& d : field.distance_m) d *= s;  // inf stays inf
-  return field;
-}
 
 ObstacleColumns::ObstacleColumns(const OccupancyConfig& config) {
   geometry_.resolution_m = config.voxel_size_m;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include "asu_occupancy/distance_transform.h"
 #include "asu_occupancy/occupancy_map.h"
 
 namespace asu::occupancy {
@@ -69,33 +68,7 @@ TEST(ObstacleMap, DistanceQueryUsesTheField) {
   EXPECT_NEAR(map.distanceToObstacleM(0.025, 0.025), 0.05, 1e-6);
 }
 
-TEST(DistanceTransform, ExactOnASmallGrid) {
-  const int w = 23, h = 17;
-  std::mt19937 rng(3);
-  std::bernoulli_distribution obstacle(0.04);
-  std::vector<std::uint8_t> grid(w * h);
-  for (auto& c : grid) c = obstacle(rng);
-  grid[5 * w + 7] = 1;
-  const std::vector<float> d = EuclideanDistanceTransform(w, h, grid);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      double best = INFINITY;
-      for (int oy = 0; oy < h; ++oy) {
-        for (int ox = 0; ox < w; ++ox) {
-          if (grid[oy * w + ox]) best = std::min(best, std::hypot(x - ox, y - oy));
-        }
-      }
-      ASSERT_NEAR(d[y * w + x], best, 1e-5) << x << "," << y;
-    }
-  }
-}
-
-TEST(DistanceTransform, NoObstacleIsInfinite) {
-  const std::vector<float> d = EuclideanDistanceTransform(4, 3, std::vector<std::uint8_t>(12, 0));
-  for (float v : d) EXPECT_TRUE(std::isinf(v));
-  const std::vector<float> one = EuclideanDistanceTransform(1, 1, {1});
-  EXPECT_EQ(one[0], 0.0f);
-}
+// The distance transform and the field of a grid: asu_core's grid_2d_test.cpp.
 
 }  // namespace
 }  // namespace asu::occupancy

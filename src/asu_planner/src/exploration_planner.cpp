@@ -81,25 +81,25 @@ void ExplorationPlanner::removeSemanticBlock(const BlockIndex& index) {
 
 void ExplorationPlanner::clearSemantic() { semantic_.clear(); }
 
-void ExplorationPlanner::setObstacleGrid(occupancy::ObstacleGrid grid, double stamp_s) {
+void ExplorationPlanner::setObstacleGrid(ObstacleGrid grid, double stamp_s) {
   pending_grid_ = std::move(grid);
   grid_pending_ = true;
   grid_stamp_s_ = stamp_s;
 }
 
 void ExplorationPlanner::rebuildSafety() {
-  occupancy::ObstacleGrid grid = std::move(pending_grid_);
+  ObstacleGrid grid = std::move(pending_grid_);
   grid_pending_ = false;
   const double r = config_.start_free_radius_m;
   if (start_xy_m_ && r > 0.0) {
-    const occupancy::GridGeometry& g = grid.geometry;
+    const GridGeometry& g = grid.geometry;
     const double s = g.resolution_m;
     for (int y = 0; y < g.height; ++y) {
       for (int x = 0; x < g.width; ++x) {
         const double cx = g.originXM() + (x + 0.5) * s, cy = g.originYM() + (y + 0.5) * s;
         std::int8_t& c = grid.cells[static_cast<std::size_t>(y) * g.width + x];
-        if (c == occupancy::kCellUnknown && (Eigen::Vector2d(cx, cy) - *start_xy_m_).norm() <= r) {
-          c = occupancy::kCellFree;
+        if (c == kCellUnknown && (Eigen::Vector2d(cx, cy) - *start_xy_m_).norm() <= r) {
+          c = kCellFree;
         }
       }
     }
@@ -121,7 +121,7 @@ void ExplorationPlanner::updateTotals() {
   status_.total_information_nats = info_.totalKnownInformation(config_.weights) + frontier;
   // Coverage estimate: known voxels over the volume of the mapped floor's bounding box between
   // min_z_m and max_z_m (the robot cannot know the scene's true extent).
-  const occupancy::GridGeometry& g = safety_.geometry();
+  const GridGeometry& g = safety_.geometry();
   double known = 0.0;
   for (const auto& [index, cell] : info_.cells()) known += cell.known;
   const double voxel_m3 = std::pow(info_.voxelSizeM(), 3);

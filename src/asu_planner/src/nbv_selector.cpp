@@ -36,16 +36,16 @@ struct GridCell {
 };
 
 // Known free cells with an unknown 4-neighbour; beyond the grid counts as unknown.
-std::vector<GridCell> FrontierCells(const occupancy::ObstacleGrid& grid) {
+std::vector<GridCell> FrontierCells(const ObstacleGrid& grid) {
   const int w = grid.geometry.width, h = grid.geometry.height;
   auto unknown = [&](int x, int y) {
     return x < 0 || y < 0 || x >= w || y >= h ||
-           grid.cells[static_cast<std::size_t>(y) * w + x] == occupancy::kCellUnknown;
+           grid.cells[static_cast<std::size_t>(y) * w + x] == kCellUnknown;
   };
   std::vector<GridCell> out;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      if (grid.cells[static_cast<std::size_t>(y) * w + x] != occupancy::kCellFree) continue;
+      if (grid.cells[static_cast<std::size_t>(y) * w + x] != kCellFree) continue;
       if (unknown(x - 1, y) || unknown(x + 1, y) || unknown(x, y - 1) || unknown(x, y + 1)) {
         out.push_back({x, y});
       }
@@ -55,14 +55,14 @@ std::vector<GridCell> FrontierCells(const occupancy::ObstacleGrid& grid) {
 }
 
 // Whether no obstacle cell lies on the grid line from a to b (Bresenham, both ends left out).
-bool LineOfSight(const occupancy::ObstacleGrid& grid, GridCell a, const GridCell& b) {
+bool LineOfSight(const ObstacleGrid& grid, GridCell a, const GridCell& b) {
   const int w = grid.geometry.width, h = grid.geometry.height;
   const int dx = std::abs(b.x - a.x), dy = -std::abs(b.y - a.y);
   const int sx = a.x < b.x ? 1 : -1, sy = a.y < b.y ? 1 : -1;
   int err = dx + dy;
   for (bool first = true; a.x != b.x || a.y != b.y; first = false) {
     if (!first && a.x >= 0 && a.y >= 0 && a.x < w && a.y < h &&
-        grid.cells[static_cast<std::size_t>(a.y) * w + a.x] == occupancy::kCellOccupied) {
+        grid.cells[static_cast<std::size_t>(a.y) * w + a.x] == kCellOccupied) {
       return false;
     }
     const int e2 = 2 * err;
@@ -75,15 +75,15 @@ bool LineOfSight(const occupancy::ObstacleGrid& grid, GridCell a, const GridCell
 // What a camera at one view position sees of the frontier cells: within reach, in line of sight.
 class FrontierSight {
  public:
-  FrontierSight(const occupancy::ObstacleGrid& grid, const Eigen::Vector2d& xy_m, double reach_m)
+  FrontierSight(const ObstacleGrid& grid, const Eigen::Vector2d& xy_m, double reach_m)
       : grid_(grid), xy_m_(xy_m), reach2_m2_(reach_m * reach_m) {
-    const occupancy::GridGeometry& g = grid.geometry;
+    const GridGeometry& g = grid.geometry;
     at_.x = static_cast<int>(std::floor((xy_m.x() - g.originXM()) / g.resolution_m));
     at_.y = static_cast<int>(std::floor((xy_m.y() - g.originYM()) / g.resolution_m));
   }
   // The fine azimuth bin the cell is seen in, or -1 when it is not seen.
   int fineBin(const GridCell& c) const {
-    const occupancy::GridGeometry& g = grid_.geometry;
+    const GridGeometry& g = grid_.geometry;
     const double dx = g.originXM() + (c.x + 0.5) * g.resolution_m - xy_m_.x();
     const double dy = g.originYM() + (c.y + 0.5) * g.resolution_m - xy_m_.y();
     if (dx * dx + dy * dy > reach2_m2_ || !LineOfSight(grid_, at_, c)) return -1;
@@ -91,7 +91,7 @@ class FrontierSight {
   }
 
  private:
-  const occupancy::ObstacleGrid& grid_;
+  const ObstacleGrid& grid_;
   Eigen::Vector2d xy_m_;
   double reach2_m2_;
   GridCell at_;
@@ -224,7 +224,7 @@ NbvResult NbvSelector::selectNearestFrontier(const ViewScoringField& field, cons
     result.reason = "nearest_frontier needs the 2-D map";
     return result;
   }
-  const occupancy::ObstacleGrid& grid = safety->grid();
+  const ObstacleGrid& grid = safety->grid();
   const int bins = field.config().azimuth_bins;
   std::vector<std::pair<int, int>> windows;  // per azimuth bin, as the field sums its views
   for (int b = 0; b < bins; ++b) {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <utility>
 
-#include "asu_occupancy/distance_transform.h"
+#include "asu_core/distance_transform.h"
 
 namespace asu::planner {
 namespace {
@@ -19,7 +19,7 @@ bool PositiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
 // Known-free mask: a cell is known free when it is free and no unknown cell centre lies within
 // radius_m of its centre. Cells outside the grid are unknown, so the grid is padded with an
 // unknown border before the (exact, O(cells)) distance transform of the unknown cells.
-std::vector<std::uint8_t> KnownFreeMask(const occupancy::ObstacleGrid& grid, double radius_m) {
+std::vector<std::uint8_t> KnownFreeMask(const ObstacleGrid& grid, double radius_m) {
   const int w = grid.geometry.width, h = grid.geometry.height;
   const double s = grid.geometry.resolution_m;
   const double radius_cells = radius_m / s;
@@ -29,10 +29,10 @@ std::vector<std::uint8_t> KnownFreeMask(const occupancy::ObstacleGrid& grid, dou
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const std::int8_t c = grid.cells[static_cast<std::size_t>(y) * w + x];
-      unknown[static_cast<std::size_t>(y + pad) * pw + x + pad] = c == occupancy::kCellUnknown;
+      unknown[static_cast<std::size_t>(y + pad) * pw + x + pad] = c == kCellUnknown;
     }
   }
-  const std::vector<float> d_cells = occupancy::EuclideanDistanceTransform(pw, ph, unknown);
+  const std::vector<float> d_cells = EuclideanDistanceTransform(pw, ph, unknown);
   // Distances are square roots of integers (in cells) stored as float: an unknown cell exactly
   // radius_m away counts as within the radius, hence the small tolerance.
   const double threshold = radius_cells + 1e-4;
@@ -40,7 +40,7 @@ std::vector<std::uint8_t> KnownFreeMask(const occupancy::ObstacleGrid& grid, dou
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + x;
-      known_free[i] = grid.cells[i] == occupancy::kCellFree &&
+      known_free[i] = grid.cells[i] == kCellFree &&
                       d_cells[static_cast<std::size_t>(y + pad) * pw + x + pad] > threshold;
     }
   }
@@ -64,18 +64,18 @@ Status SafetyConfig::validate() const {
   return Status::Ok();
 }
 
-SafetyMap::SafetyMap(occupancy::ObstacleGrid grid, const SafetyConfig& config)
+SafetyMap::SafetyMap(ObstacleGrid grid, const SafetyConfig& config)
     : grid_(std::move(grid)), config_(config) {
   assert(config_.validate().ok());
   assert(grid_.cells.size() ==
          static_cast<std::size_t>(grid_.geometry.width) * grid_.geometry.height);
-  distance_ = occupancy::DistanceFieldOf(grid_);
+  distance_ = DistanceFieldOf(grid_);
   known_free_ = KnownFreeMask(grid_, config_.known_radius_m);
 }
 
 std::int8_t SafetyMap::cellAt(double x_m, double y_m) const {
   std::size_t i;
-  if (!grid_.geometry.indexOf(x_m, y_m, &i)) return occupancy::kCellUnknown;
+  if (!grid_.geometry.indexOf(x_m, y_m, &i)) return kCellUnknown;
   return grid_.cells[i];
 }
 

@@ -18,7 +18,7 @@ int LatticeIndex(double v_m, double cell_m) {
 
 }  // namespace
 
-LatticeGrid LatticeGrid::Covering(const occupancy::GridGeometry& geometry, double cell_m) {
+LatticeGrid LatticeGrid::Covering(const GridGeometry& geometry, double cell_m) {
   assert(cell_m > 0.0);
   LatticeGrid lattice;
   lattice.cell_m = cell_m;

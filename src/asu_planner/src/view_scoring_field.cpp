@@ -133,7 +133,7 @@ int ViewScoringField::binOfAzimuth(double azimuth_rad) const {
 std::vector<PositionIndex> ViewScoringField::safePositions(const SafetyMap& safety) const {
   std::vector<PositionIndex> out;
   if (safety.empty()) return out;
-  const occupancy::GridGeometry& g = safety.geometry();
+  const GridGeometry& g = safety.geometry();
   const PositionIndex lo = positionOf(g.originXM(), g.originYM());
   const PositionIndex hi =
       positionOf(g.originXM() + g.width * g.resolution_m, g.originYM() + g.height * g.resolution_m);
@@ -192,7 +192,7 @@ bool ViewScoringField::setDenseBounds(const InfoGrid& info, const SafetyMap& saf
   const double s = info_cell_m_;
   // A ray ends within max_range_m of its camera, whose cell is at most one beyond the map.
   const int reach = static_cast<int>(std::ceil(config_.max_range_m / s)) + 2;
-  const occupancy::GridGeometry& g = safety.geometry();
+  const GridGeometry& g = safety.geometry();
   const auto [kz_min, kz_max] = BandCells(config_, s);
   CellIndex lo(static_cast<int>(std::floor(g.originXM() / s)) - reach,
                static_cast<int>(std::floor(g.originYM() / s)) - reach, kz_min);

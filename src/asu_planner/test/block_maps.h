@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "asu_occupancy/obstacle_map_2d.h"
+#include "asu_core/grid_2d.h"
 #include "asu_planner/safety_map.h"
 
 namespace asu::planner::test_maps {
@@ -16,11 +16,11 @@ constexpr double kRes = 0.05;
 constexpr double kCell = 0.2;
 
 // Block (bx, by) covers [bx 0.2, (bx + 1) 0.2) + the origin block offset (min_bx, min_by).
-inline occupancy::ObstacleGrid BlockGrid(const std::vector<std::string>& rows_top_first,
+inline ObstacleGrid BlockGrid(const std::vector<std::string>& rows_top_first,
                                          int min_bx = 0, int min_by = 0) {
   const int bw = static_cast<int>(rows_top_first[0].size());
   const int bh = static_cast<int>(rows_top_first.size());
-  occupancy::ObstacleGrid grid;
+  ObstacleGrid grid;
   grid.geometry.resolution_m = kRes;
   grid.geometry.min_ix = 4 * min_bx;
   grid.geometry.min_iy = 4 * min_by;
@@ -31,8 +31,8 @@ inline occupancy::ObstacleGrid BlockGrid(const std::vector<std::string>& rows_to
     for (int x = 0; x < 4 * bw; ++x) {
       const char c = rows_top_first[bh - 1 - y / 4][x / 4];
       grid.cells[static_cast<std::size_t>(y) * 4 * bw + x] =
-          c == '#' ? occupancy::kCellOccupied
-                   : (c == '?' ? occupancy::kCellUnknown : occupancy::kCellFree);
+          c == '#' ? kCellOccupied
+                   : (c == '?' ? kCellUnknown : kCellFree);
     }
   }
   return grid;

@@ -11,17 +11,17 @@ namespace {
 // A 6 m x 6 m room (walls 10 cm thick) whose 2-D map is known free up to x = 5 m (unknown
 // beyond); the information grid knows the floor layer of cells and has frontier voxels along
 // x = 4.5 m: everything above is unknown.
-occupancy::ObstacleGrid Room() {
-  occupancy::ObstacleGrid g;
+ObstacleGrid Room() {
+  ObstacleGrid g;
   g.geometry.resolution_m = 0.05;
   g.geometry.width = g.geometry.height = 120;
-  g.cells.assign(120 * 120, occupancy::kCellFree);
+  g.cells.assign(120 * 120, kCellFree);
   for (int y = 0; y < 120; ++y) {
     for (int x = 0; x < 120; ++x) {
       if (x < 2 || y < 2 || x >= 118 || y >= 118) {
-        g.cells[y * 120 + x] = occupancy::kCellOccupied;
+        g.cells[y * 120 + x] = kCellOccupied;
       } else if (x >= 100) {
-        g.cells[y * 120 + x] = occupancy::kCellUnknown;
+        g.cells[y * 120 + x] = kCellUnknown;
       }
     }
   }
@@ -230,18 +230,18 @@ TEST(ExplorationPlanner, NearestFrontierDrivesToTheFrontierUntilNoneIsLeft) {
   // A corridor 12 m x 3 m whose 2-D map is known up to x = 9 m; around the start, frontier voxels
   // of the 3-D map that no view clears (the maps never change here), as the floor and the space
   // above 2 m around every pose the real camera scanned from.
-  occupancy::ObstacleGrid g;
+  ObstacleGrid g;
   g.geometry.resolution_m = 0.05;
   g.geometry.width = 240;
   g.geometry.height = 60;
-  g.cells.assign(240 * 60, occupancy::kCellFree);
+  g.cells.assign(240 * 60, kCellFree);
   for (int y = 0; y < 60; ++y) {
     for (int x = 0; x < 240; ++x) {
       std::int8_t& c = g.cells[y * 240 + x];
       if (x < 2 || y < 2 || x >= 238 || y >= 58) {
-        c = occupancy::kCellOccupied;
+        c = kCellOccupied;
       } else if (x >= 180) {
-        c = occupancy::kCellUnknown;
+        c = kCellUnknown;
       }
     }
   }
@@ -280,11 +280,11 @@ TEST(ExplorationPlanner, BoxedInRobotIsStuckOrDoneWithAReasonNeverSpinning) {
   ExplorationPlanner p(config);
   FeedRoom(&p, 0.0);
   // A 2-D map where the robot's surroundings are all obstacles except its own cell.
-  occupancy::ObstacleGrid g = Room();
+  ObstacleGrid g = Room();
   for (int y = 40; y < 80; ++y) {
     for (int x = 40; x < 80; ++x) {
       const bool ring = std::hypot(x - 60 + 0.5, y - 60 + 0.5) > 3.0;
-      if (ring) g.cells[y * 120 + x] = occupancy::kCellOccupied;
+      if (ring) g.cells[y * 120 + x] = kCellOccupied;
     }
   }
   p.setObstacleGrid(g, 0.0);

@@ -360,15 +360,15 @@ TEST(LatticePlannerTest, ModeNamesRoundTrip) {
 
 // A 15 m x 10 m house of 5 cm cells with the default safety (0.25 m path clearance, 0.1 m known
 // radius): six rooms, 1 m doorways, furniture. Times are printed, not asserted.
-occupancy::ObstacleGrid House() {
-  occupancy::ObstacleGrid grid;
+ObstacleGrid House() {
+  ObstacleGrid grid;
   grid.geometry.resolution_m = test_maps::kRes;
   grid.geometry.width = 300;
   grid.geometry.height = 200;
-  grid.cells.assign(300 * 200, occupancy::kCellFree);
+  grid.cells.assign(300 * 200, kCellFree);
   const auto occupy = [&](int x0, int y0, int x1, int y1) {
     for (int y = y0; y < y1; ++y) {
-      for (int x = x0; x < x1; ++x) grid.cells[y * 300 + x] = occupancy::kCellOccupied;
+      for (int x = x0; x < x1; ++x) grid.cells[y * 300 + x] = kCellOccupied;
     }
   };
   occupy(0, 0, 300, 2);

@@ -11,14 +11,14 @@ namespace {
 
 // An open, fully known floor over [x0, x1) x [y0, y1) (5 cm cells), free everywhere.
 SafetyMap OpenFloor(double x0, double y0, double x1, double y1) {
-  occupancy::ObstacleGrid g;
+  ObstacleGrid g;
   g.geometry.resolution_m = 0.05;
   g.geometry.min_ix = static_cast<int>(std::floor(x0 / 0.05));
   g.geometry.min_iy = static_cast<int>(std::floor(y0 / 0.05));
   g.geometry.width = static_cast<int>(std::lround((x1 - x0) / 0.05));
   g.geometry.height = static_cast<int>(std::lround((y1 - y0) / 0.05));
   g.cells.assign(static_cast<std::size_t>(g.geometry.width) * g.geometry.height,
-                 occupancy::kCellFree);
+                 kCellFree);
   return SafetyMap(g, SafetyConfig());
 }
 
@@ -127,15 +127,15 @@ TEST(NbvSelector, BlacklistRemovesNearbyViews) {
 // A corridor x in [-1, 9), y in [-1, 1.4) with walls (its border cells) whose 2-D map is known
 // free up to x = 7 m and unknown beyond: the frontier cells lie along x = 6.975 m.
 SafetyMap Corridor() {
-  occupancy::ObstacleGrid g = OpenFloor(-1.0, -1.0, 9.0, 1.4).grid();
+  ObstacleGrid g = OpenFloor(-1.0, -1.0, 9.0, 1.4).grid();
   const int w = g.geometry.width, h = g.geometry.height;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       std::int8_t& c = g.cells[static_cast<std::size_t>(y) * w + x];
       if (x == 0 || y == 0 || x == w - 1 || y == h - 1) {
-        c = occupancy::kCellOccupied;
+        c = kCellOccupied;
       } else if ((g.geometry.min_ix + x) * 0.05 >= 7.0 - 1e-9) {
-        c = occupancy::kCellUnknown;
+        c = kCellUnknown;
       }
     }
   }
@@ -187,10 +187,10 @@ TEST(NbvSelector, NearestFrontierCountsOnlyFrontierCellsInSight) {
   Strip s(MovementForm::kMultiply);
   // A wall across the corridor at x = 5 m: the frontier behind it is 2 m from the views before
   // it, out of their sight, and the robot cannot get past.
-  occupancy::ObstacleGrid g = Corridor().grid();
+  ObstacleGrid g = Corridor().grid();
   const int w = g.geometry.width, wall_x = 100 - g.geometry.min_ix;
   for (int y = 0; y < g.geometry.height; ++y) {
-    g.cells[static_cast<std::size_t>(y) * w + wall_x] = occupancy::kCellOccupied;
+    g.cells[static_cast<std::size_t>(y) * w + wall_x] = kCellOccupied;
   }
   s.safety = SafetyMap(g, SafetyConfig());
   const ViewScoringField field = s.field();

@@ -233,13 +233,13 @@ TEST(PathFollowerTest, BlockedRobotBacksOffRotatesAndRecovers) {
 
 TEST(PathFollowerTest, FollowsPlannerOutputInBothCameraModes) {
   // A plan from the lattice planner around a wall, followed by the unicycle.
-  occupancy::ObstacleGrid grid;
+  ObstacleGrid grid;
   grid.geometry.resolution_m = 0.05;
   grid.geometry.width = 80;
   grid.geometry.height = 60;
-  grid.cells.assign(80 * 60, occupancy::kCellFree);
+  grid.cells.assign(80 * 60, kCellFree);
   for (int y = 0; y < 40; ++y) {
-    for (int x = 38; x < 42; ++x) grid.cells[y * 80 + x] = occupancy::kCellOccupied;
+    for (int x = 38; x < 42; ++x) grid.cells[y * 80 + x] = kCellOccupied;
   }
   SafetyConfig sc;
   sc.known_radius_m = 0.0;
@@ -258,7 +258,7 @@ TEST(PathFollowerTest, FollowsPlannerOutputInBothCameraModes) {
     follower.setPlan(plan, 0.0);
     Sim sim;
     sim.pose = {0.5, 0.5, 0.0};
-    sim.blocked = [&](const Pose2d& p) { return map.cellAt(p.x_m, p.y_m) != occupancy::kCellFree; };
+    sim.blocked = [&](const Pose2d& p) { return map.cellAt(p.x_m, p.y_m) != kCellFree; };
     const SimRun run = Simulate(&follower, &sim, 120.0);
     EXPECT_EQ(run.states.back(), FollowState::kReached) << CameraModeName(camera);
     EXPECT_LE(

@@ -8,15 +8,11 @@
 namespace asu::planner {
 namespace {
 
-using occupancy::kCellFree;
-using occupancy::kCellOccupied;
-using occupancy::kCellUnknown;
-
 constexpr double kRes = 0.05;
 
-occupancy::ObstacleGrid FilledGrid(int min_ix, int min_iy, int width, int height,
+ObstacleGrid FilledGrid(int min_ix, int min_iy, int width, int height,
                                    std::int8_t value) {
-  occupancy::ObstacleGrid grid;
+  ObstacleGrid grid;
   grid.geometry.resolution_m = kRes;
   grid.geometry.min_ix = min_ix;
   grid.geometry.min_iy = min_iy;
@@ -26,13 +22,13 @@ occupancy::ObstacleGrid FilledGrid(int min_ix, int min_iy, int width, int height
   return grid;
 }
 
-void Set(occupancy::ObstacleGrid* grid, int x, int y, std::int8_t value) {
+void Set(ObstacleGrid* grid, int x, int y, std::int8_t value) {
   grid->cells[static_cast<std::size_t>(y) * grid->geometry.width + x] = value;
 }
 
 // Centre of local cell (x, y).
-double Cx(const occupancy::ObstacleGrid& g, int x) { return (g.geometry.min_ix + x + 0.5) * kRes; }
-double Cy(const occupancy::ObstacleGrid& g, int y) { return (g.geometry.min_iy + y + 0.5) * kRes; }
+double Cx(const ObstacleGrid& g, int x) { return (g.geometry.min_ix + x + 0.5) * kRes; }
+double Cy(const ObstacleGrid& g, int y) { return (g.geometry.min_iy + y + 0.5) * kRes; }
 
 TEST(SafetyConfigTest, ValidateNamesTheField) {
   EXPECT_TRUE(SafetyConfig().validate().ok());

@@ -19,7 +19,7 @@ constexpr float kUnknownCell = 0.3f * 64 * 0.0512f;  // beta * 64 voxels * unkno
 // A 2-D map of 5 cm cells over [x0, x1) x [y0, y1), free except where occupied(x, y).
 SafetyMap MakeSafety(double x0, double y0, double x1, double y1,
                      const std::function<bool(double, double)>& occupied) {
-  occupancy::ObstacleGrid g;
+  ObstacleGrid g;
   g.geometry.resolution_m = 0.05;
   g.geometry.min_ix = static_cast<int>(std::floor(x0 / 0.05));
   g.geometry.min_iy = static_cast<int>(std::floor(y0 / 0.05));
@@ -29,7 +29,7 @@ SafetyMap MakeSafety(double x0, double y0, double x1, double y1,
     for (int ix = 0; ix < g.geometry.width; ++ix) {
       const double x = (g.geometry.min_ix + ix + 0.5) * 0.05,
                    y = (g.geometry.min_iy + iy + 0.5) * 0.05;
-      g.cells.push_back(occupied(x, y) ? occupancy::kCellOccupied : occupancy::kCellFree);
+      g.cells.push_back(occupied(x, y) ? kCellOccupied : kCellFree);
     }
   }
   return SafetyMap(g, SafetyConfig());

@@ -22,7 +22,7 @@
 
 #include "asu_core/status.h"
 #include "asu_core/transform.h"
-#include "asu_occupancy/obstacle_map_2d.h"
+#include "asu_core/grid_2d.h"
 #include "asu_planner/exploration_config.h"
 #include "asu_planner/info_grid.h"
 #include "asu_planner/lattice_planner.h"
@@ -76,7 +76,7 @@ class ExplorationPlanner {
   void removeSemanticBlock(const BlockIndex& index);
   void clearSemantic();
   // The 2-D map; the safety map is rebuilt from it at the next step().
-  void setObstacleGrid(occupancy::ObstacleGrid grid, double stamp_s);
+  void setObstacleGrid(ObstacleGrid grid, double stamp_s);
 
   // --- the loop ---
   // pose: base_link in map; pan_rad: current camera pan; now_s: the same clock as the stamps.
@@ -115,7 +115,7 @@ class ExplorationPlanner {
   SemanticInfoLayer semantic_;
   void rebuildSafety();
   SafetyMap safety_;
-  occupancy::ObstacleGrid pending_grid_;
+  ObstacleGrid pending_grid_;
   bool grid_pending_ = false;
   bool safety_changed_ = false;
   std::optional<Eigen::Vector2d> start_xy_m_;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "asu_core/status.h"
-#include "asu_occupancy/obstacle_map_2d.h"
+#include "asu_core/grid_2d.h"
 
 namespace asu::planner {
 
@@ -31,11 +31,11 @@ struct SafetyConfig {
 class SafetyMap {
  public:
   SafetyMap() = default;
-  SafetyMap(occupancy::ObstacleGrid grid, const SafetyConfig& config);
+  SafetyMap(ObstacleGrid grid, const SafetyConfig& config);
 
   bool empty() const { return grid_.cells.empty(); }
-  const occupancy::GridGeometry& geometry() const { return grid_.geometry; }
-  const occupancy::ObstacleGrid& grid() const { return grid_; }
+  const GridGeometry& geometry() const { return grid_.geometry; }
+  const ObstacleGrid& grid() const { return grid_; }
   const SafetyConfig& config() const { return config_; }
 
   std::int8_t cellAt(double x_m, double y_m) const;        // kCellUnknown outside the grid
@@ -46,8 +46,8 @@ class SafetyMap {
   double obstacleCost(double x_m, double y_m) const;       // f_o in [0, 1]; 1 outside the grid
 
  private:
-  occupancy::ObstacleGrid grid_;
-  occupancy::DistanceField distance_;
+  ObstacleGrid grid_;
+  DistanceField distance_;
   std::vector<std::uint8_t> known_free_;  // per cell: isKnownFree
   SafetyConfig config_;
 };

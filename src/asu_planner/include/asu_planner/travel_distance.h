@@ -25,7 +25,7 @@ struct LatticeGrid {
   int min_cx = 0, min_cy = 0;  // world cell index of local cell (0, 0)
   int width = 0, height = 0;
 
-  static LatticeGrid Covering(const occupancy::GridGeometry& geometry, double cell_m);
+  static LatticeGrid Covering(const GridGeometry& geometry, double cell_m);
   int size() const { return width * height; }
   // Local row-major index of the cell holding (x, y); false outside the lattice or non-finite.
   bool cellOf(double x_m, double y_m, int* cell) const;

@@ -1,9 +1,9 @@
-#include "asu_occupancy/distance_transform.h"
+#include "asu_core/distance_transform.h"
 
 #include <cmath>
 #include <limits>
 
-namespace asu::occupancy {
+namespace asu {
 namespace {
 
 constexpr double kFar = 1e30;  // "no obstacle" as a squared distance
@@ -68,4 +68,4 @@ std::vector<float> EuclideanDistanceTransform(int width, int height,
   return out;
 }
 
-}  // namespace asu::occupancy
+}  // namespace asu

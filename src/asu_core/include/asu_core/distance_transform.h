@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <vector>
 
-namespace asu::occupancy {
+namespace asu {
 
 // Distance in cells from each cell centre to the nearest obstacle cell centre; +inf where the
 // grid has no obstacle. obstacle is row-major, width x height, non-zero = obstacle.
 std::vector<float> EuclideanDistanceTransform(int width, int height,
                                               const std::vector<std::uint8_t>& obstacle);
 
-}  // namespace asu::occupancy
+}  // namespace asu
