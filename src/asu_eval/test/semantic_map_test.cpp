@@ -1,9 +1,8 @@
-// The incremental semantic map against a full recompute, the model checks, NaN blocks.
+// The incremental semantic map against a full recompute, batch sizes, NaN blocks, on scans of
+// generated houses (hence in asu_eval: the simulator renders them).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <random>
 
 #include "asu_sim/survey_trajectory.h"
@@ -17,8 +16,6 @@
 namespace asu::semantic {
 namespace {
 
-const std::string kFixtures = std::string(ASU_SEMANTIC_TEST_DIR) + "/fixtures";
-using test::kShippedModelPath;
 
 // Batches of 16: the maps below split their blocks into several forward calls.
 std::shared_ptr<SemanticModel> LoadShipped(int batch = 16) {
@@ -84,46 +81,7 @@ double MaxDiff(const SemanticMap& a, const SemanticMap& b) {
   return diff;
 }
 
-TEST(SemanticModel, ShippedModelLoadsAndRejectsBadFiles) {
-  ASSERT_NE(LoadShipped(), nullptr);
-  std::unique_ptr<SemanticModel> model;
-  SemanticModelConfig config;
-  config.path = "/nonexistent/semnet.onnx";
-  Status s = SemanticModel::Load(config, &model);
-  EXPECT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("/nonexistent/semnet.onnx"), std::string::npos) << s.message();
-  // A truncated copy of the shipped model.
-  std::ifstream in(kShippedModelPath, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 4000u);
-  const std::string truncated = ::testing::TempDir() + "/truncated.onnx";
-  std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 3);
-  config.path = truncated;
-  s = SemanticModel::Load(config, &model);
-  EXPECT_FALSE(s.ok());
-  EXPECT_NE(s.message().find(truncated), std::string::npos) << s.message();
-  const std::string garbage = ::testing::TempDir() + "/garbage.onnx";
-  std::ofstream(garbage) << "this is not a network";
-  config.path = garbage;
-  EXPECT_FALSE(SemanticModel::Load(config, &model).ok());
-  EXPECT_EQ(model, nullptr);
-}
-
-TEST(SemanticModel, RefusesModelsThatDisagreeWithTheCatalog) {
-  std::unique_ptr<SemanticModel> model;
-  SemanticModelConfig config;
-  config.path = kFixtures + "/semnet_5_channels.onnx";
-  Status s = SemanticModel::Load(config, &model);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("6-channel"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find(config.path), std::string::npos) << s.message();
-  config.path = kFixtures + "/semnet_12_classes.onnx";
-  s = SemanticModel::Load(config, &model);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("17 classes"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find(config.path), std::string::npos) << s.message();
-  EXPECT_EQ(model, nullptr);
-}
+// Loading and refusing model files: asu_semantic's semantic_model_test.cpp (no simulator).
 
 TEST(SemanticModel, BatchSizeDoesNotChangeTheOutput) {
   Scan scan(11, 6);
