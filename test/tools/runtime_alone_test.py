@@ -10,7 +10,9 @@ asu_semantic, asu_planner and asu_telemetry only (docs: ARCHITECTURE.md, section
      and none of their Python files imports those packages (tests excepted, as in 1);
   3. CMake configures a scratch catkin workspace holding only the runtime packages, with
      testing on: a find_package() of a package that is not there fails it.
-A full build of that workspace is too slow for the suite (see the issue's notes for its time).
+A full build of that workspace is too slow for the suite: by hand (catkin_make
+--only-pkg-with-deps <the eight>, -j2, nice 15, 2 cores), 208 s for the packages and 180 s more
+for their tests, whose gtests all pass there (2026-12-24).
 
 usage: runtime_alone_test.py REPO_DIR [SCRATCH_DIR]
 """
