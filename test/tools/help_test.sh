@@ -14,8 +14,10 @@ tools=(
   asu_telemetry/asu_telemetry_bench asu_telemetry/plot_report.py
   asu_bench/asu_mapping_bench asu_bench/asu_planner_bench asu_bench/asu_exploration_run
   asu_bench/asu_bench asu_bench/bench_report.py asu_bench/bench_snapshot.py
+  asu_recordings/asu_rgbd_player asu_recordings/asu_save_labelled_surface
+  asu_recordings/asu_sim_recording asu_recordings/recording_report.py
 )
-scripts=(demo.sh test.sh build.sh setup.sh train_semantic.sh bench_semantic.sh bench_mapping.sh
+scripts=(demo.sh test.sh build.sh setup.sh map_recording.sh train_semantic.sh bench_semantic.sh bench_mapping.sh
   bench_planner.sh bench_sim.sh bench_exploration.sh bench_snapshot.sh)
 failed=0
 check() {  # check NAME WORD CMD...: exit 0, and WORD (the tool's name, or "") on stdout
