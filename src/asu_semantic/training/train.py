@@ -106,6 +106,17 @@ def augment(x, y, gen, colour=True):
     return x.contiguous(), y.contiguous()
 
 
+def repo_path(path):
+    """A path as training.json records it: relative to the repository when inside it (the file is
+    shipped next to the model), else only its last component, so that no machine's folder is
+    written into the repository."""
+    repo = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../.."))
+    full = os.path.abspath(path)
+    if full == repo or full.startswith(repo + os.sep):
+        return os.path.relpath(full, repo)
+    return os.path.join("(outside the repository)", os.path.basename(os.path.normpath(full)))
+
+
 def pick_device(name):
     """cpu, cuda, or auto (cuda when PyTorch sees a device). Training on CUDA uses the same seed
     and data; its floating-point sums differ in the last bits, so the model is not byte-identical
@@ -205,7 +216,8 @@ def main(argv=None):
                        os.path.join(a.out, "checkpoint.pt"))
         with open(os.path.join(a.out, "history.json"), "w") as f:
             json.dump(history, f, indent=1)
-    summary = {"args": vars(a), "train_snapshots": [os.path.basename(f) for f in train_folders],
+    summary = {"args": dict(vars(a), data=repo_path(a.data), out=repo_path(a.out)),
+               "train_snapshots": [os.path.basename(f) for f in train_folders],
                "val_snapshots": [os.path.basename(f) for f in val_folders],
                "train_blocks": len(xt), "val_blocks": len(xv), "voxel_size_m": voxel,
                "class_weights": weights.tolist(), "train_target_voxels": counts.tolist(),
