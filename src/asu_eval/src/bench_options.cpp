@@ -15,6 +15,7 @@ const char kBenchUsage[] =
     "                          [--json FILE] [--dump-cubes DIR]\n"
     "                          [--bookstore FILE.world|none] [--world FILE.world|FILE.yaml]...\n"
     "                          [--world-frames 1500 (alias --bookstore-frames)]\n"
+    "                          [--sensor gaussian|kinect_v1|kinect|none (every survey's depth)]\n"
     "                          [--model-library DIR --heldout-models NAME,NAME,...]\n"
     "  --world may be repeated: each world is surveyed, labelled once and scored (JSON\n"
     "  \"worlds\", keyed by the file's base name). --model-library/--heldout-models: the test\n"
@@ -147,6 +148,10 @@ Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
       s = ParseFraction(key, value, &o->relabel_min_input_change);
     } else if (key == "--window-pairs") {
       s = ParseInt(key, value, 0, &o->window_pairs);
+    } else if (key == "--sensor") {
+      if (!sim::DepthNoiseModelFromName(value, &o->sensor.model)) {
+        s = Status::Error("--sensor: '" + value + "': expected none, gaussian, kinect or kinect_v1");
+      }
     } else if (key == "--world-frames" || key == "--bookstore-frames") {
       s = ParseInt(key, value, 1, &o->world_frames);
     } else if (key == "--model") {

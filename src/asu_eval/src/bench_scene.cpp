@@ -6,6 +6,7 @@
 #include "asu_fusion/tsdf_integrator.h"
 #include "asu_sim/class_map.h"
 #include "asu_sim/house_generator.h"
+#include "asu_sim/kinect_sensor.h"
 #include "asu_sim/navigability.h"
 #include "asu_sim/scene_source.h"
 #include "asu_sim/world_loader.h"
@@ -39,8 +40,7 @@ Status Survey(const DatasetExportConfig& config, std::uint32_t seed, const std::
   if (Status s = sim::MakeSurveyTrajectory(out->scene, robot, survey, &out->poses); !s.ok()) {
     return Status::Error(what + ": survey trajectory: " + s.message());
   }
-  out->render = sim::RenderConfig();
-  out->render.noise.seed = seed;
+  out->render = DatasetRenderConfig(config, seed);
   if (Status s = out->render.validate(); !s.ok()) {
     return Status::Error(what + ": render: " + s.message());
   }
@@ -112,12 +112,14 @@ Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& c
 }
 
 Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume) {
-  sim::Renderer renderer(scene.scene, scene.render);
+  sim::Renderer renderer(scene.scene, sim::RendererConfigFor(scene.render));
+  const std::unique_ptr<sim::KinectSensor> kinect = sim::MakeKinectSensor(scene.render);
   fusion::TsdfIntegrator integrator;
   sim::RenderedFrame frame;
   for (std::size_t i = 0; i < scene.poses.size(); ++i) {
     const Isometry3d& T_map_optical = scene.poses[i].T_map_optical;
     renderer.render(T_map_optical, &frame);
+    if (kinect) kinect->apply(scene.render.camera, &frame);
     const DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
     const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
     fusion::IntegrationResult result;

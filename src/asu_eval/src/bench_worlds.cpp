@@ -23,10 +23,11 @@ nlohmann::json Figures(const ScanScore& s) {
 
 Status RunBenchWorld(const BenchWorld& world, int frames,
                      const std::shared_ptr<SemanticModel>& model, nlohmann::json* entry,
-                     ScanScore* score) {
+                     ScanScore* score, const sim::DepthNoiseConfig& sensor) {
   Stopwatch total;
   DatasetExportConfig dataset;
   dataset.frames = frames;
+  dataset.noise = sensor;
   BenchScene bs;
   if (Status s = MakeWorldBenchScene(world.path, dataset, kWorldSurveySeed, &bs); !s.ok()) {
     return s;
@@ -51,7 +52,8 @@ Status RunBenchWorld(const BenchWorld& world, int frames,
 }
 
 Status RunBenchWorlds(const std::vector<BenchWorld>& worlds, int frames,
-                      const std::shared_ptr<SemanticModel>& model, nlohmann::json* j) {
+                      const std::shared_ptr<SemanticModel>& model, nlohmann::json* j,
+                      const sim::DepthNoiseConfig& sensor) {
   (*j)["worlds"] = nlohmann::json::object();
   (*j)["bookstore_voxel_accuracy"] = nullptr;
   (*j)["bookstore_mean_iou"] = nullptr;
@@ -69,7 +71,7 @@ Status RunBenchWorlds(const std::vector<BenchWorld>& worlds, int frames,
     }
     nlohmann::json entry;
     ScanScore score;
-    if (Status s = RunBenchWorld(w, frames, model, &entry, &score); !s.ok()) {
+    if (Status s = RunBenchWorld(w, frames, model, &entry, &score, sensor); !s.ok()) {
       if (!bookstore) return s;
       skip(s.message());
       continue;
@@ -104,10 +106,11 @@ void SkipHeldoutModels(const std::string& why, nlohmann::json* j) {
 
 Status RunHeldoutModels(const HeldoutSplit& split, const std::vector<std::uint32_t>& seeds,
                         int frames, const std::shared_ptr<SemanticModel>& model,
-                        nlohmann::json* j) {
+                        nlohmann::json* j, const sim::DepthNoiseConfig& sensor) {
   Stopwatch total;
   DatasetExportConfig dataset;
   dataset.frames = frames;
+  dataset.noise = sensor;
   ConfusionMatrix all, objects;
   nlohmann::json scenes = nlohmann::json::array();
   std::size_t library_objects = 0;

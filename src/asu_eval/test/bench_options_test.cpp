@@ -59,6 +59,17 @@ std::string TempFile(const std::string& dir_name, const std::string& file_name) 
   return path;
 }
 
+TEST(BenchOptions, SensorDefaultsToTheGaussianNoiseAndTakesKinectV1) {
+  BenchOptions o;
+  ASSERT_TRUE(Parse({}, &o).ok());
+  EXPECT_EQ(o.sensor.model, sim::DepthNoiseModel::kGaussian);
+  ASSERT_TRUE(Parse({"--sensor", "kinect_v1"}, &o).ok());
+  EXPECT_EQ(o.sensor.model, sim::DepthNoiseModel::kKinectV1);
+  const Status bad = Parse({"--sensor", "kinect2"}, &o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("--sensor"), std::string::npos) << bad.message();
+}
+
 TEST(BenchOptions, WorldsRepeatAndMissingFilesAreNamed) {
   const std::string a = TempFile("worlds_a", "shop.world");
   const std::string b = TempFile("worlds_b", "flat.yaml");

@@ -36,6 +36,7 @@
 #include "asu_eval/bench_worlds.h"
 #include "asu_semantic/semantic_map.h"
 #include "asu_sim/ground_truth.h"
+#include "asu_sim/kinect_sensor.h"
 #include "asu_sim/model_library_loader.h"
 
 namespace {
@@ -46,12 +47,16 @@ namespace fs = std::filesystem;
 
 // A scene being surveyed: renderer, volume, integrator.
 struct Survey {
-  explicit Survey(const BenchScene& bs) : scene(bs), renderer(bs.scene, bs.render) {}
+  explicit Survey(const BenchScene& bs)
+      : scene(bs),
+        renderer(bs.scene, sim::RendererConfigFor(bs.render)),
+        kinect(sim::MakeKinectSensor(bs.render)) {}
 
   // Renders and integrates frame i, appending the blocks it changed to *changed.
   Status fuse(int i, std::vector<BlockIndex>* changed) {
     const Isometry3d& T_map_optical = scene.poses[i].T_map_optical;
     renderer.render(T_map_optical, &frame);
+    if (kinect) kinect->apply(scene.render.camera, &frame);
     const DepthImageView depth{frame.width_px, frame.height_px, frame.depth_m.data()};
     const fusion::ColorImageView color{frame.width_px, frame.height_px, frame.rgb.data()};
     fusion::IntegrationResult result;
@@ -66,6 +71,7 @@ struct Survey {
 
   const BenchScene& scene;
   sim::Renderer renderer;
+  std::unique_ptr<sim::KinectSensor> kinect;  // kinect_v1 only
   fusion::TsdfVolume volume{fusion::TsdfConfig()};
   fusion::TsdfIntegrator integrator;
   sim::RenderedFrame frame;
@@ -85,6 +91,7 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
   Stopwatch total;
   DatasetExportConfig dataset;
   dataset.frames = opt.frames;
+  dataset.noise = opt.sensor;
   BenchScene bs;
   if (Status s = MakeHouseBenchScene(dataset, seed, &bs); !s.ok()) return s;
   Survey survey(bs);
@@ -341,13 +348,13 @@ int main(int argc, char** argv) {
   nlohmann::json j = figures.toJson(window_config, opt.threads);
   std::printf("%s",
               ClassTable("  per class (test houses, fully scanned):", figures.final_cm).c_str());
-  if (Status s = RunBenchWorlds(worlds, opt.world_frames, model, &j); !s.ok()) {
+  if (Status s = RunBenchWorlds(worlds, opt.world_frames, model, &j, opt.sensor); !s.ok()) {
     std::cerr << "asu_semantic_bench: " << s.message() << "\n";
     return 1;
   }
   if (opt.model_library_dir.empty()) {
     SkipHeldoutModels("no --model-library", &j);
-  } else if (Status s = RunHeldoutModels(heldout, opt.seeds, opt.frames, model, &j); !s.ok()) {
+  } else if (Status s = RunHeldoutModels(heldout, opt.seeds, opt.frames, model, &j, opt.sensor); !s.ok()) {
     std::cerr << "asu_semantic_bench: " << s.message() << "\n";
     return 1;
   }
@@ -355,6 +362,7 @@ int main(int argc, char** argv) {
   j["seeds"] = opt.seeds;
   j["frames"] = opt.frames;
   j["update_every_frames"] = opt.update_every;
+  j["sensor"] = sim::DepthNoiseModelName(opt.sensor.model);
   j["relabel_min_input_change"] = opt.relabel_min_input_change;
   j["scenes"] = scenes;
   j["seconds"] = total.elapsedMs() / 1000.0;

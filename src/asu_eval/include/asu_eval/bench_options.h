@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "asu_core/status.h"
+#include "asu_sim/depth_noise.h"
 
 namespace asu::semantic {
 
@@ -28,6 +29,9 @@ struct BenchOptions {
   std::string dump_dir;              // empty = no cubes for the peer
   std::string bookstore_path;        // "none" = skip; a missing file is reported, not an error
   int world_frames = 1500;           // survey length in each world (as the houses)
+  // The depth sensor of every survey (--sensor): the Gaussian noise of the earlier benchmarks by
+  // default, or kinect_v1 (the training surveys' sensor: disparity steps, missing returns).
+  sim::DepthNoiseConfig sensor;
   std::vector<BenchWorld> worlds;    // --world FILE, in order (each file must exist)
   // Held-out-model split: the test houses furnished with these models of the library only.
   std::string model_library_dir;            // empty = no held-out-model split

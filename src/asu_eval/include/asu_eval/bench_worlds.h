@@ -21,9 +21,11 @@ constexpr std::uint32_t kWorldSurveySeed = 1;  // a world's survey waypoints and
 
 // One world surveyed with `frames` frames and scored; *entry = its JSON figures (voxel_accuracy,
 // mean_iou, per_class_iou, voxels, load_skipped, load_warnings, ...). Errors name the world.
+// Every survey of this file uses `sensor` for its depth (seeded per scene; the default is the
+// Gaussian noise of the earlier benchmarks).
 Status RunBenchWorld(const BenchWorld& world, int frames,
                      const std::shared_ptr<SemanticModel>& model, nlohmann::json* entry,
-                     ScanScore* score);
+                     ScanScore* score, const sim::DepthNoiseConfig& sensor = {});
 
 // Every world into *j: j["worlds"][key] = its entry, and for the world aliased "bookstore" also
 // bookstore_voxel_accuracy, bookstore_mean_iou, bookstore_per_class_iou and "bookstore" (the
@@ -31,7 +33,8 @@ Status RunBenchWorld(const BenchWorld& world, int frames,
 // bookstore_skipped, worlds[key].skipped), as the shared folder may not hold it; any other world
 // failing is an error. Prints a line and a per-class table per world.
 Status RunBenchWorlds(const std::vector<BenchWorld>& worlds, int frames,
-                      const std::shared_ptr<SemanticModel>& model, nlohmann::json* j);
+                      const std::shared_ptr<SemanticModel>& model, nlohmann::json* j,
+                      const sim::DepthNoiseConfig& sensor = {});
 
 struct HeldoutSplit {
   sim::HouseConfig house;            // the generator's config with the restricted library
@@ -47,7 +50,7 @@ struct HeldoutSplit {
 // models, the library and one entry per seed. Errors name the seed.
 Status RunHeldoutModels(const HeldoutSplit& split, const std::vector<std::uint32_t>& seeds,
                         int frames, const std::shared_ptr<SemanticModel>& model,
-                        nlohmann::json* j);
+                        nlohmann::json* j, const sim::DepthNoiseConfig& sensor = {});
 
 // The keys of RunHeldoutModels set to null, with heldout_models_skipped = why.
 void SkipHeldoutModels(const std::string& why, nlohmann::json* j);
