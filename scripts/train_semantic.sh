@@ -8,6 +8,7 @@
 #   3. exports ONNX and accepts it only if OpenCV DNN reproduces torch (export.py).
 #   scripts/train_semantic.sh [--out DIR] [--data DIR] [--epochs N] [--seed N] [--install]
 #                             [--jobs N] [--shard i/n] [--device auto|cpu|cuda]
+#                             [--recipe shipped|transfer]
 #   scripts/train_semantic.sh --smoke      # the whole pipeline on a tiny dataset, in seconds (CI)
 # --install copies the accepted model to src/asu_semantic/model/semnet_v1.onnx (the shipped one).
 # Datasets are resumable: snapshots already written are kept. --jobs N runs N dataset processes
@@ -15,6 +16,9 @@
 # list when k mod n = i-1) and stops before training: run one shard per machine, copy the data
 # folders together, then run without --shard (existing snapshots are skipped) to train.
 # --device: training on a CUDA device when PyTorch sees one (auto, the default), same seed.
+# --recipe shipped (default) makes the shipped model: classic houses, Gaussian depth noise, true
+# poses (training/splits.json "train", "val"); --recipe transfer the transfer experiment of
+# MODEL_CARD.md (splits.json "transfer"; output in out/semantic_training_transfer by default).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 PKG="$ROOT/src/asu_semantic"
@@ -28,6 +32,7 @@ INSTALL=0
 JOBS="${ASU_DATASET_JOBS:-2}"
 SHARD=""
 DEVICE=auto
+RECIPE=shipped
 while (($#)); do
   case "$1" in
     --out) OUT="$2"; OUT_SET=1; shift 2 ;;
@@ -39,6 +44,7 @@ while (($#)); do
     --jobs) JOBS="$2"; shift 2 ;;
     --shard) SHARD="$2"; shift 2 ;;
     --device) DEVICE="$2"; shift 2 ;;
+    --recipe) RECIPE="$2"; shift 2 ;;
     -h|--help) sed -n 2,18p "$0"; exit 0 ;;
     *) echo "train_semantic.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -55,6 +61,12 @@ if [[ -n "$SHARD" ]]; then
 fi
 if [[ -n "$SHARD" ]] && ((INSTALL)); then
   echo "train_semantic.sh: --install is refused with --shard (a shard does not train)" >&2; exit 2
+fi
+case "$RECIPE" in shipped|transfer) ;; *)
+  echo "train_semantic.sh: --recipe must be shipped or transfer, not '$RECIPE'" >&2; exit 2 ;;
+esac
+if [[ "$RECIPE" == transfer ]] && ((!SMOKE && !OUT_SET)); then
+  OUT="${OUT%/}_transfer"
 fi
 case "$DEVICE" in auto|cpu|cuda) ;; *)
   echo "train_semantic.sh: --device must be auto, cpu or cuda, not '$DEVICE'" >&2; exit 2 ;;
@@ -82,8 +94,8 @@ TRAIN_LIB=() VAL_LIB=()
 if [[ -d "$LIBRARY" ]]; then
   TRAIN_LIB=(--model-library "$LIBRARY" --library-exclude "$HELDOUT")
   VAL_LIB=(--model-library "$LIBRARY")
-elif ((SMOKE)); then
-  echo "train_semantic.sh: no model library at $LIBRARY: the smoke run trains without it"
+elif ((SMOKE)) || [[ "$RECIPE" == shipped ]]; then
+  ((SMOKE)) && echo "train_semantic.sh: no model library at $LIBRARY: the smoke run trains without it"
 else
   echo "train_semantic.sh: the model library $LIBRARY (training/splits.json models.library) is missing" >&2
   exit 1
@@ -129,13 +141,21 @@ if ((SMOKE)); then
   make_split train "$(split_field smoke classic_seeds)" "$FRAMES" "$SNAPS" --house-style classic
   make_split val "$(split_field smoke val_seeds)" "$FRAMES" "$SNAPS" "${VAL_LIB[@]}"
   TRAIN_ARGS=(--epochs 1 --blocks-per-snapshot 12 --val-blocks-per-snapshot 8 --batch 8)
-else
+elif [[ "$RECIPE" == transfer ]]; then
   FRAMES=$(split_field train frames); SNAPS=$(split_field train snapshots)
-  make_split train "$(split_field train seeds)" "$FRAMES" "$SNAPS" "${TRAIN_LIB[@]}"
-  make_split train "$(split_field train classic_seeds)" "$FRAMES" "$SNAPS" --house-style classic
+  make_split train "$(split_field transfer seeds)" "$FRAMES" "$SNAPS" "${TRAIN_LIB[@]}"
+  make_split train "$(split_field transfer classic_seeds)" "$FRAMES" "$SNAPS" --house-style classic
   make_split val "$(split_field val seeds)" "$(split_field val frames)" "$(split_field val snapshots)" \
     "${VAL_LIB[@]}"
   TRAIN_ARGS=(--epochs "$EPOCHS")
+else
+  # The shipped model's data: the benchmark's classic houses and sensor.
+  SHIPPED=(--house-style classic --sensor gaussian --pose-error-m 0 --pose-error-deg 0)
+  make_split train "$(split_field train seeds)" "$(split_field train frames)" \
+    "$(split_field train snapshots)" "${SHIPPED[@]}"
+  make_split val "$(split_field val seeds)" "$(split_field val frames)" "$(split_field val snapshots)" \
+    "${SHIPPED[@]}"
+  TRAIN_ARGS=(--epochs "$EPOCHS" --colour-augment off)
 fi
 if [[ -n "$SHARD" ]]; then
   echo "shard $SHARD of the dataset written to $DATA (train without --shard once all are in)"
@@ -148,6 +168,10 @@ fi
   --data "$DATA"
 if ((INSTALL)); then
   if ((SMOKE)); then echo "train_semantic.sh: --install is refused with --smoke" >&2; exit 2; fi
+  if [[ "$RECIPE" != shipped ]]; then
+    echo "train_semantic.sh: --install is refused with --recipe $RECIPE (not the shipped model)" >&2
+    exit 2
+  fi
   cp "$OUT/semnet.onnx" "$PKG/model/semnet_v1.onnx"
   cp "$OUT/semnet.onnx.check.json" "$PKG/model/semnet_v1.onnx.check.json"
   cp "$OUT/training.json" "$PKG/model/semnet_v1.training.json"
