@@ -42,6 +42,16 @@ TEST(SemanticModel, ShippedModelLoadsAndRejectsBadFiles) {
   EXPECT_EQ(model, nullptr);
 }
 
+// The transfer experiment's model (MODEL_CARD.md), selectable by ~model_path, loads as well.
+TEST(SemanticModel, TransferModelLoads) {
+  std::unique_ptr<SemanticModel> model;
+  SemanticModelConfig config;
+  config.path = std::string(ASU_SEMANTIC_MODEL_DIR) + "/semnet_transfer.onnx";
+  const Status s = SemanticModel::Load(config, &model);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_NE(model, nullptr);
+}
+
 TEST(SemanticModel, RefusesModelsThatDisagreeWithTheCatalog) {
   std::unique_ptr<SemanticModel> model;
   SemanticModelConfig config;
