@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace asu::ros_common {
 namespace {
 
@@ -36,6 +38,25 @@ TEST(Conversions, InvalidCameraInfoIsRejected) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("fx_px"), std::string::npos) << s.message();
   EXPECT_EQ(cam.width_px, 17);  // unchanged
+}
+
+// A driver's raw (distorted) camera_info is refused with the rectified topics to use; zero
+// coefficients, as drivers publish for registered depth, pass.
+TEST(Conversions, DistortedCameraInfoIsRefusedNamingTheRectifiedTopics) {
+  sensor_msgs::CameraInfo msg;
+  ToCameraInfo(PinholeCamera(), &msg);
+  msg.D = {0.0, 0.0, 0.0, 0.0, 0.0};
+  PinholeCamera cam;
+  EXPECT_TRUE(CameraFromCameraInfo(msg, &cam).ok());
+  msg.D = {0.12, -0.25, 0.001, 0.0, 0.0};
+  cam.width_px = 17;
+  const Status s = CameraFromCameraInfo(msg, &cam);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("camera/depth_registered/image_raw"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("aligned_depth_to_color"), std::string::npos) << s.message();
+  EXPECT_EQ(cam.width_px, 17);  // unchanged
+  msg.D = {std::nan("")};
+  EXPECT_FALSE(CameraFromCameraInfo(msg, &cam).ok());
 }
 
 TEST(Conversions, TransformRoundTrip) {

@@ -13,8 +13,9 @@ namespace asu::ros_common {
 
 // plumb_bob with zero distortion; K and P from the pinhole model.
 void ToCameraInfo(const PinholeCamera& camera, sensor_msgs::CameraInfo* msg);
-// Intrinsics from K and the image size (distortion is ignored: rectified images are expected).
-// Invalid intrinsics are an error and *camera is unchanged.
+// Intrinsics from K and the image size. Rectified images are expected: a non-zero distortion
+// coefficient is an error that names the drivers' rectified topics, as are invalid intrinsics;
+// *camera is then unchanged.
 Status CameraFromCameraInfo(const sensor_msgs::CameraInfo& msg, PinholeCamera* camera);
 
 geometry_msgs::Transform ToTransformMsg(const Isometry3d& T);
