@@ -30,7 +30,7 @@ while (($#)); do
     --max-frames) PLAYER_ARGS+=("_max_frames:=$2"); shift 2 ;;
     --camera) PLAYER_ARGS+=("_camera:=$2"); shift 2 ;;
     --depth-encoding) PLAYER_ARGS+=("_depth_encoding:=$2"); shift 2 ;;
-    --T-map-world) PLAYER_ARGS+=("_T_map_world:=[${2// /, }]"); shift 2 ;;
+    --T-map-world) PLAYER_ARGS+=("_T_map_world:=$2"); shift 2 ;;
     *) echo "map_recording.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done

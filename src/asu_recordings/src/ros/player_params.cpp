@@ -1,12 +1,41 @@
 #include "asu_recordings/ros/player_params.h"
 
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "asu_ros_common/ros/param_reader.h"
 
 namespace asu::recordings {
 
 using ros_common::ReadParam;
+
+namespace {
+
+// ~T_map_world as a list of 7 numbers, or as one string "x y z qx qy qz qw": roscpp's command
+// line (`_T_map_world:=...`) cannot make lists, so rosrun users and map_recording.sh give the
+// string.
+bool ReadPoseParam(const ros::NodeHandle& nh, const std::string& name, std::vector<double>* out,
+                   std::string* error) {
+  std::string text;
+  if (nh.hasParam(name) && nh.getParam(name, text)) {
+    std::istringstream ss(text);
+    std::vector<double> values;
+    double x = 0.0;
+    while (ss >> x) values.push_back(x);
+    std::string rest;
+    ss.clear();
+    if (ss >> rest) {
+      *error = "parameter ~" + name + ": not a number: " + rest + " (give 'x y z qx qy qz qw')";
+      return false;
+    }
+    *out = values;
+    return true;
+  }
+  return ReadParam(nh, name, out, error);
+}
+
+}  // namespace
 
 Status LoadPlayerParams(const ros::NodeHandle& nh, PlayerConfig* p) {
   std::string e;
@@ -23,7 +52,7 @@ Status LoadPlayerParams(const ros::NodeHandle& nh, PlayerConfig* p) {
                   ReadParam(nh, "frame_rate_hz", &r.frame_rate_hz, &e) &&
                   ReadParam(nh, "max_association_dt_s", &r.max_association_dt_s, &e) &&
                   ReadParam(nh, "max_pose_gap_s", &r.max_pose_gap_s, &e) &&
-                  ReadParam(nh, "T_map_world", &p->T_map_world, &e) &&
+                  ReadPoseParam(nh, "T_map_world", &p->T_map_world, &e) &&
                   ReadParam(nh, "fit_floor", &p->fit_floor, &e) &&
                   ReadParam(nh, "require_floor", &p->require_floor, &e) &&
                   ReadParam(nh, "floor_frames", &f.num_frames, &e) &&
