@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS asu_core asu_fusion)
 find_package(Eigen3 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core dnn)
+find_package(OpenCV REQUIRED COMPONENTS core dnn imgproc)
 
 catkin_package(
   INCLUDE_DIRS include
