@@ -25,6 +25,9 @@ add_definitions(-DASU_BENCH_DEFAULT_MODEL="${ASU_BENCH_REAL_DIR}/../asu_semantic
 # The bookstore of the shared worlds, run by asu_bench when the file is there.
 get_filename_component(ASU_BENCH_SHARED_DIR ${ASU_BENCH_REAL_DIR}/../../../shared ABSOLUTE)
 add_definitions(-DASU_BENCH_DEFAULT_WORLD="${ASU_BENCH_SHARED_DIR}/worlds/aws_bookstore/worlds/bookstore.world")
+# The repository root: paths under it are written relative to it in committed reports.
+get_filename_component(ASU_BENCH_REPO_ROOT ${ASU_BENCH_REAL_DIR}/../.. ABSOLUTE)
+add_definitions(-DASU_BENCH_REPO_ROOT="${ASU_BENCH_REPO_ROOT}")
 add_definitions(-DASU_BENCH_REPORT_SCRIPT="${ASU_BENCH_REAL_DIR}/scripts/bench_report.py")
 
 # ROS-free core: the whole loop in one process, workloads and metrics of the benchmark programs.

@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <sstream>
 
 namespace asu::bench {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -326,6 +329,34 @@ nlohmann::json OptionsJson(const BenchOptions& o) {
           {"relabel_min_input_change", o.relabel_min_input_change},
           {"start_clearance_m", o.start_clearance_m},
           {"model", std::filesystem::path(o.model_path).filename().string()}};
+}
+
+std::string PortablePath(const std::string& path, const std::string& repo_root) {
+  fs::path root = fs::path(repo_root).lexically_normal();
+  if (!root.empty() && !root.has_filename()) root = root.parent_path();  // a trailing slash
+  const fs::path p(path);
+  if (!p.is_absolute() || root.empty()) return path;
+  const fs::path rel = p.lexically_normal().lexically_relative(root);
+  if (rel.empty()) return path;
+  auto first = rel.begin();
+  // Inside the repository, or beside it (../shared): relative; anywhere else as given.
+  const bool inside = *first != "..";
+  const bool beside =
+      !inside && std::distance(rel.begin(), rel.end()) > 1 && *std::next(first) != "..";
+  return inside || beside ? rel.string() : path;
+}
+
+std::string PortableCommandLine(const std::vector<std::string>& args,
+                                const std::string& repo_root) {
+  std::string command = "asu_bench";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--run") {  // a worker's own addition
+      ++i;
+      continue;
+    }
+    command += " " + PortablePath(args[i], repo_root);
+  }
+  return command;
 }
 
 }  // namespace asu::bench

@@ -130,7 +130,7 @@ RunResult ExecuteRun(const RunSpec& run, const BenchOptions& o, sim::Scene scene
   j["scene_kind"] = run.scene.generated ? "generated" : "file";
   j["scene_name"] = scene_name;
   j["scene_seed"] = run.scene.seed;
-  j["scene_path"] = run.scene.path;
+  j["scene_path"] = PortablePath(run.scene.path, o.repo_root);
   j["floor_area_m2"] = floor_area_m2;
   j["objects_total"] = result.rows.back().score.objects_total;
   j["gt_voxels"] = gt.voxels.size();

@@ -70,6 +70,21 @@ TEST(BenchOptions, ParsesAndNamesTheBadOption) {
   }
 }
 
+TEST(BenchOptions, CommandLineNamesNoFolderOfTheMachine) {
+  const std::vector<std::string> args{"--out",      "/work/main/out/bench_s9", "--world",
+                                      "/work/shared/worlds/b.world", "--run", "7",
+                                      "--model",    "/opt/models/m.onnx",      "--jobs", "2"};
+  EXPECT_EQ(PortableCommandLine(args, "/work/main"),
+            "asu_bench --out out/bench_s9 --world ../shared/worlds/b.world --model "
+            "/opt/models/m.onnx --jobs 2");
+  EXPECT_EQ(PortableCommandLine({"--out", "/work/main/"}, "/work/main/"), "asu_bench --out .");
+  EXPECT_EQ(PortableCommandLine({"--out", "rel/x"}, "/work/main"), "asu_bench --out rel/x");
+  EXPECT_EQ(PortableCommandLine({"--out", "/w/x"}, ""), "asu_bench --out /w/x");
+  EXPECT_EQ(PortablePath("/work/main/out", "/work/main/"), "out");
+  EXPECT_EQ(PortablePath("/work/x/../main/out", "/work/main"), "out");
+  EXPECT_EQ(PortablePath("/work", "/work/main"), "/work");
+}
+
 TEST(BenchOptions, ShardsPartitionTheSweep) {
   BenchOptions o;
   o.scenes = 5;

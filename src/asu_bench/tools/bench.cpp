@@ -263,15 +263,8 @@ int main(int argc, char** argv) {
     std::cerr << "asu_bench: " << s.message() << "\n" << BenchUsage();
     return 2;
   }
-  std::string command = "asu_bench";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--run") {  // a worker's own addition
-      ++i;
-      continue;
-    }
-    command += " " + args[i];
-  }
-  options.command = command;
+  options.repo_root = ASU_BENCH_REPO_ROOT;
+  options.command = PortableCommandLine(args, options.repo_root);
   std::vector<std::string> child_argv{"asu_bench"};
   child_argv.insert(child_argv.end(), args.begin(), args.end());
   return Sweep(options, child_argv);

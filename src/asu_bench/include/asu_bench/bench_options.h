@@ -54,6 +54,7 @@ struct BenchOptions {
   int shard_index = 1, shard_count = 1;  // --shard i/n: runs k with k mod n == i - 1
   bool plots = true;                  // run the report (tables and plots) at the end
   std::string command;                // the command line, for the report
+  std::string repo_root;              // paths in run files are relative to it (PortablePath)
   std::string run_only;               // --run ID: this one run only (how --jobs starts its workers)
   Status validate() const;            // names the option
 };
@@ -61,6 +62,14 @@ struct BenchOptions {
 // Parses the command line (without the program name). On error, returns it naming the option.
 Status ParseBenchArgs(const std::vector<std::string>& args, BenchOptions* options);
 std::string BenchUsage();
+
+// A path as the runs and the report write it: an absolute path under repo_root (or under its
+// parent, where the shared worlds live) relative to repo_root, so that committed reports name no
+// folder of the machine that made them; any other path as given.
+std::string PortablePath(const std::string& path, const std::string& repo_root);
+// The command line written into the runs and the report: "asu_bench" and the arguments, each
+// through PortablePath, without a worker's "--run ID".
+std::string PortableCommandLine(const std::vector<std::string>& args, const std::string& repo_root);
 
 std::vector<SceneSpec> SceneSet(const BenchOptions& options);    // generated first, then files
 std::vector<RunSpec> AllRuns(const BenchOptions& options);       // scene-major, method order
