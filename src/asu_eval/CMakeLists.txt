@@ -8,7 +8,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS asu_core asu_sim asu_fusion asu_occupancy asu_semantic)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core dnn)
+find_package(OpenCV REQUIRED COMPONENTS core dnn imgproc)
 find_package(nlohmann_json REQUIRED)
 
 catkin_package(
