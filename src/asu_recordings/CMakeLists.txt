@@ -42,6 +42,8 @@ install(TARGETS asu_recordings asu_recordings_ros asu_rgbd_player asu_save_label
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/recording_report.py
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The report's geometry module, imported from the report's own folder.
+install(FILES scripts/room_planes.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # The shared data folder (../shared from the repository root), found through the real path
@@ -55,6 +57,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(asu_recordings_test asu_recordings ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(asu_recordings_test PRIVATE
     ASU_RGBD_SAMPLES_DIR="${SHARED_DIR}/data/rgbd_samples")
+  # The report's floor and wall figures on synthetic voxel rooms (python, numpy; ~2 s).
+  add_test(NAME asu_recordings_room_planes
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/room_planes_test.py)
   # Message conversions of the ROS adapter: no roscore either.
   file(GLOB ROS_TESTS CONFIGURE_DEPENDS test/ros/*_test.cpp)
   catkin_add_gtest(asu_recordings_ros_test ${ROS_TESTS})

@@ -17,6 +17,12 @@ with it through T_gt_map = (T_map_world T_world_gt)^-1: the share of labelled vo
 ground-truth surface voxel (at it or one of its 26 neighbours) checks poses, depth scale and floor
 fit together; the share of those with the ground truth's class (the voxel's own, else a
 neighbour's) is the labelling accuracy.
+Two figures need no ground truth (room_planes.py beside this script has their definitions): the
+share labelled floor of the surface voxels on the floor plane (horizontal, within 5 cm of the
+map's z = 0; only when the player fitted the floor or was given the map frame), and the share
+labelled wall of the voxels on the large vertical planes that bound the room (found without
+labels); summary.json has both (floor_plane_labelled_floor, wall_planes_labelled_wall, None when
+there is no floor or no such plane) with their counts and the planes under room_planes.
 Exit 0 when everything was written, 1 when an input was missing (what could be done is done).
 """
 import argparse
@@ -25,6 +31,9 @@ import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # room_planes.py, installed beside
+import room_planes  # noqa: E402
 
 
 def percentile(values, q):
@@ -206,6 +215,37 @@ def fmt_timing(t):
         t["count"], t["median_ms"], t["p95_ms"], t["max_ms"])
 
 
+def room_figure_lines(room):
+    """summary.md's section on the two figures that need no ground truth (room_planes.py)."""
+    lines = ["## Floor and walls by geometry (no ground truth needed)", ""]
+    share = room["floor_plane_labelled_floor"]
+    if share is None:
+        lines.append("- Floor plane: no figure: %s%s." % (
+            room["floor_source"], ", no horizontal voxel at z = 0" if room["floor_source"].startswith(
+                ("fitted", "given")) else ""))
+    else:
+        lines.append("- Floor plane (horizontal surface voxels within %.0f cm of z = 0): %.1f%% of %d "
+                     "labelled floor; floor %s." % (100 * room["settings"]["floor_band_m"], 100 * share,
+                                                    room["floor_plane_voxels"], room["floor_source"]))
+    walls, others = room["wall_planes"], room["vertical_planes_not_bounding"]
+    if room["wall_planes_labelled_wall"] is None:
+        lines.append("- Wall planes: no figure: no large vertical plane bounds the map (%d large "
+                     "ones with the map on both sides)." % len(others))
+    else:
+        lines.append("- Wall planes (large vertical planes that bound the room): %.1f%% of %d voxels "
+                     "labelled wall, on %d planes (%.1f m^2); %d large vertical planes with the map "
+                     "on both sides left out." % (
+                         100 * room["wall_planes_labelled_wall"], room["wall_plane_voxels"], len(walls),
+                         sum(p["area_m2"] for p in walls), len(others)))
+        lines += ["", "| wall plane normal (into the room) | offset | area | width x height | voxels "
+                  "| labelled wall |", "|---|---:|---:|---:|---:|---:|"]
+        for p in walls:
+            lines.append("| %.3f %.3f | %.2f m | %.1f m^2 | %.1f x %.1f m | %d | %.1f%% |" % (
+                p["normal"][0], p["normal"][1], p["offset_m"], p["area_m2"], p["width_m"],
+                p["height_m"], p["voxels"], 100 * p["labelled_wall"]))
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("out")
@@ -244,6 +284,11 @@ def main():
     if os.path.exists(ply_path):
         points, names = read_labelled_ply(ply_path)
         draw_map(points, names, shares, args.max_z_m, os.path.join(out, "labelled_map.png"))
+        room = room_planes.room_figures(np.stack([points["x"], points["y"], points["z"]], axis=1),
+                                        points["cls"], names, summary.get("player_info"))
+        summary["floor_plane_labelled_floor"] = room["floor_plane_labelled_floor"]
+        summary["wall_planes_labelled_wall"] = room["wall_planes_labelled_wall"]
+        summary["room_planes"] = room
         if args.ground_truth and "player_info" in summary:
             T_map_world = quat_matrix(*summary["player_info"]["T_map_world"])
             T_world_gt = quat_matrix(*[float(v) for v in args.T_world_gt.split()])
@@ -271,6 +316,8 @@ def main():
               "", "| class | voxels | share |", "|---|---:|---:|"]
     for name, v in sorted(shares.items(), key=lambda kv: -kv[1]["voxels"]):
         lines.append("| %s | %d | %.1f%% |" % (name, v["voxels"], 100 * v["share"]))
+    if "room_planes" in summary:
+        lines += [""] + room_figure_lines(summary["room_planes"])
     lines += ["", "Top-down map: labelled_map.png. Files: mesh.ply, map.bt, labelled_surface.ply.", "",
               "## Nodes", ""]
     fu, oc, se = summary.get("fusion", {}), summary.get("occupancy", {}), summary.get("semantic", {})
