@@ -11,6 +11,9 @@ namespace asu::recordings {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr long kLocalWindow = 400;              // pool entries either side (~5 sampled rows)
+constexpr std::size_t kMaxScoredPoints = 30000;  // per candidate
+constexpr double kMinSpreadM = 0.15;            // between a candidate's three points
 
 struct Plane {
   Vector3d n = Vector3d::UnitZ();
@@ -148,14 +151,32 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   }
   std::mt19937 rng(config.seed);
   std::uniform_int_distribution<std::size_t> pick_pool(0, pool.size() - 1);
-  auto pick = [&](std::mt19937& r) { return pool[pick_pool(r)]; };
+  // Every other candidate takes its second and third points near the first in the pool's order
+  // (the same frame, nearby image rows): a floor that is a tenth of the pool gives three floor
+  // points in a row once in a thousand global draws, but often in a local one.
+  const long window = std::min<long>(static_cast<long>(pool.size()) - 1, kLocalWindow);
+  std::uniform_int_distribution<long> pick_near(-window, window);
+  auto near = [&](std::size_t i) {
+    const long j = std::clamp<long>(static_cast<long>(i) + pick_near(rng), 0,
+                                    static_cast<long>(pool.size()) - 1);
+    return pool[j];
+  };
+  // Candidates are scored on an even subset of the points (refined on all of them).
+  const std::size_t step = (pts.size() + kMaxScoredPoints - 1) / kMaxScoredPoints;
   Plane best;
   long best_score = std::numeric_limits<long>::min();
   int plausible = 0;
   for (int it = 0; it < config.iterations; ++it) {
-    const Vector3d& a = pts[pick(rng)];
-    const Vector3d& b = pts[pick(rng)];
-    const Vector3d& c = pts[pick(rng)];
+    const std::size_t ia = pick_pool(rng);
+    const bool local = it % 2 == 1;
+    const Vector3d& a = pts[pool[ia]];
+    const Vector3d& b = pts[local ? near(ia) : pool[pick_pool(rng)]];
+    const Vector3d& c = pts[local ? near(ia) : pool[pick_pool(rng)]];
+    // Three points too close together give a normal of noise.
+    if ((b - a).norm() < kMinSpreadM || (c - a).norm() < kMinSpreadM ||
+        (c - b).norm() < kMinSpreadM) {
+      continue;
+    }
     Plane p;
     p.n = (b - a).cross(c - a);
     if (p.n.norm() < 1e-9) continue;
@@ -165,8 +186,8 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
     if (!Plausible(p, s, up, cos_max_tilt, config.min_camera_height_m)) continue;
     ++plausible;
     long inliers = 0, below = 0;
-    for (const Vector3d& q : pts) {
-      const double dist = p.distance(q);
+    for (std::size_t i = 0; i < pts.size(); i += step) {
+      const double dist = p.distance(pts[i]);
       if (std::abs(dist) <= thr) {
         ++inliers;
       } else if (dist < -3.0 * thr) {
@@ -193,6 +214,8 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
     if (std::abs(dist) <= thr) {
       ++fit.inliers;
       sq += dist * dist;
+    } else if (dist < -3.0 * thr) {
+      ++fit.below;
     }
   }
   fit.normal_world = refined.n;
@@ -210,7 +233,7 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   fit.found = true;
   fit.T_map_world = MapFromPlane(refined.n, refined.d);
   ss << "floor found: " << fit.inliers << " of " << fit.points << " points within " << thr
-     << " m (rms " << fit.rms_m << " m), tilt " << fit.tilt_deg << " deg from the cameras' up";
+     << " m (rms " << fit.rms_m << " m, " << fit.below << " points below it), tilt " << fit.tilt_deg << " deg from the cameras' up";
   fit.message = ss.str();
   return fit;
 }

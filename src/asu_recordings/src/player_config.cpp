@@ -10,30 +10,44 @@
 namespace asu::recordings {
 namespace {
 
-// Reads the first frames that open and have a pose; their images set the size.
+// Reads the first frame that opens (its images set the size) and, when the map frame is to be
+// fitted, num_frames posed frames spread frame_stride apart from the first posed frame on (closer
+// on a short recording), into the floor's and the walls' samples: a level camera sees the floor
+// only far off, so the views of several places are needed.
 Status FirstFrames(const PlayerConfig& config, const PreparedRecording& p, FloorSamples* samples,
-                   cv::Size* size) {
+                   WallSamples* walls, cv::Size* size) {
+  const bool wanted = config.fit_floor && config.T_map_world.empty();
+  const bool want_walls = wanted && config.align_walls;
   std::string last_error;
-  int used = 0;
   *size = cv::Size(0, 0);
-  for (std::size_t i = p.first; i < p.end; ++i) {
-    const bool wanted = config.fit_floor && config.T_map_world.empty() &&
-                        used < config.floor.num_frames * config.floor.frame_stride;
-    if (size->width > 0 && !wanted) break;
-    if (i - p.first >= 300) break;  // a recording with no poses (or no readable frame) early on
-    RgbdFrame frame;
+  std::size_t i = p.first;
+  RgbdFrame frame;
+  // The first readable frame, and (when wanted) the first posed one.
+  for (; i < p.end && i - p.first < 300; ++i) {
     if (Status s = p.reader->read(i, &frame); !s.ok()) {
       last_error = s.message();
       continue;
     }
     if (size->width == 0) *size = frame.depth_m.size();
-    if (wanted && frame.has_pose) {
-      if (used % config.floor.frame_stride == 0) samples->add(frame, p.camera, config.floor);
-      ++used;
-    }
+    if (!wanted || frame.has_pose) break;
   }
   if (size->width == 0) {
     return Status::Error("no frame of the recording could be read; the last error: " + last_error);
+  }
+  if (!wanted || i >= p.end || !frame.has_pose) return Status::Ok();
+  const FloorFitConfig& f = config.floor;
+  const std::size_t stride = std::max<std::size_t>(
+      1, std::min<std::size_t>(f.frame_stride, (p.end - i) / f.num_frames));
+  for (int k = 0; k < f.num_frames; ++k) {
+    const std::size_t slot = i + k * stride;
+    // The slot's first posed frame (the first slot's is read already).
+    bool have = k == 0;
+    for (std::size_t j = slot; !have && j < std::min(p.end, slot + stride); ++j) {
+      have = p.reader->read(j, &frame).ok() && frame.has_pose;
+    }
+    if (!have) continue;
+    samples->add(frame, p.camera, f);
+    if (want_walls) walls->add(frame, p.camera, config.walls);
   }
   return Status::Ok();
 }
@@ -70,6 +84,7 @@ Status PlayerConfig::validate() const {
     return Status::Error("parameter ~T_map_world: zero quaternion");
   }
   if (Status s = floor.validate(); !s.ok()) return Status::Error("parameter ~" + s.message());
+  if (Status s = walls.validate(); !s.ok()) return Status::Error("parameter ~" + s.message());
   if (map_frame.empty() || camera_frame.empty() || map_frame == camera_frame) {
     return Status::Error("parameters ~map_frame and ~camera_frame must be two non-empty names");
   }
@@ -116,7 +131,12 @@ std::string PreparedRecordingJson(const PreparedRecording& p) {
      << ", \"cy_px\": " << p.camera.cy_px << ", \"source\": " << quoted(p.camera_source)
      << "},\n  \"map_source\": " << quoted(p.map_source)
      << ",\n  \"floor_found\": " << (p.floor.found ? "true" : "false")
-     << ",\n  \"floor_message\": " << quoted(p.floor.message) << ",\n  \"T_map_world\": [" << t.x()
+     << ",\n  \"floor_message\": " << quoted(p.floor.message)
+     << ",\n  \"walls_aligned\": " << (p.walls.found ? "true" : "false")
+     << ",\n  \"wall_yaw_deg\": " << p.walls.yaw_rad * 180.0 / 3.14159265358979323846
+     << ",\n  \"wall_support\": " << p.walls.support
+     << ",\n  \"wall_vertical_normals\": " << p.walls.vertical_normals
+     << ",\n  \"wall_message\": " << quoted(p.walls.message) << ",\n  \"T_map_world\": [" << t.x()
      << ", " << t.y() << ", " << t.z() << ", " << q.x() << ", " << q.y() << ", " << q.z() << ", "
      << q.w() << "]\n}\n";
   return ss.str();
@@ -157,8 +177,9 @@ Status PrepareRecording(const PlayerConfig& config, PreparedRecording* out) {
   if (config.cy_px > 0.0) p.camera.cy_px = config.cy_px;
 
   FloorSamples samples;
+  WallSamples walls;
   cv::Size size;
-  if (Status s = FirstFrames(config, p, &samples, &size); !s.ok()) return s;
+  if (Status s = FirstFrames(config, p, &samples, &walls, &size); !s.ok()) return s;
   if (!explicit_camera && (size.width != p.camera.width_px || size.height != p.camera.height_px)) {
     std::ostringstream ss;
     ss << "the images are " << size.width << "x" << size.height << " but the intrinsics ("
@@ -184,6 +205,10 @@ Status PrepareRecording(const PlayerConfig& config, PreparedRecording* out) {
     p.map_source = p.floor.found ? "floor fit"
                                  : "fallback (no floor): cameras' up along +z, "
                                    "z = 0 at the lowest surface seen";
+    if (config.align_walls) {
+      p.walls = EstimateWallAlignment(walls, p.T_map_world.linear(), config.walls);
+      if (p.walls.found) p.T_map_world = TurnAboutZ(p.T_map_world, p.walls.yaw_rad);
+    }
   } else {
     p.map_source = "identity (the recording's world)";
   }

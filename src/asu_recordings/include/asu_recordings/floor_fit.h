@@ -1,10 +1,12 @@
 // Finding the floor of a hand-held recording, so that the map can be published gravity-aligned
 // with the floor at z = 0 (the semantic network's height channel assumes it). A RANSAC plane fit
-// on back-projected points of the first frames, with the cameras' "up" (-y of the optical frame)
-// as the prior: candidate planes go through three points that lie lower than every camera (along
-// the prior) by min_camera_height_m, must be within max_tilt_deg of the prior and lie below every
-// camera by at least min_camera_height_m; among those the plane with the most inliers minus the
+// on back-projected points of frames spread over the first part of the recording, with the
+// cameras' "up" (-y of the optical frame) as the prior: candidate planes go through three points
+// that lie lower than every camera (along the prior) by min_camera_height_m, must be within
+// max_tilt_deg of the prior and lie below every camera by at least min_camera_height_m; among those the plane with the most inliers minus the
 // points clearly below it wins (a table top has the floor beneath it), refined by least squares.
+// Half the candidates take their 2nd and 3rd points near the 1st (same frame, nearby rows), so
+// that a floor that is a tenth of the points is still drawn often enough.
 #pragma once
 
 #include <cstdint>
@@ -19,8 +21,11 @@
 namespace asu::recordings {
 
 struct FloorFitConfig {
-  int num_frames = 10;   // the first frames that have a pose
-  int frame_stride = 3;  // every n-th of them (spread the views)
+  // Frames with a pose, frame_stride apart from the first posed frame on (closer together when
+  // the recording is shorter): spread over the first part of the recording, since a level camera
+  // sees the floor only 3-4 m ahead and a few views see too little of it.
+  int num_frames = 30;
+  int frame_stride = 10;
   int pixel_stride = 8;  // every n-th pixel in both directions
   double min_depth_m = 0.3;
   double max_depth_m = 4.0;
@@ -50,6 +55,7 @@ struct FloorFit {
   Vector3d normal_world = Vector3d::UnitZ();  // unit, pointing up (towards the cameras)
   double offset_m = 0.0;                      // the floor: normal . p + offset = 0
   int inliers = 0;
+  int below = 0;  // points clearly (3 inlier distances) below the plane
   int points = 0;
   double rms_m = 0.0;     // of the inliers' distances to the refined plane
   double tilt_deg = 0.0;  // between the normal and the cameras' mean up

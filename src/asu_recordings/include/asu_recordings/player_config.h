@@ -11,6 +11,7 @@
 #include "asu_core/transform.h"
 #include "asu_recordings/floor_fit.h"
 #include "asu_recordings/recording_reader.h"
+#include "asu_recordings/wall_alignment.h"
 
 namespace asu::recordings {
 
@@ -26,11 +27,14 @@ struct PlayerConfig {
   double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
   RecordingConfig recording;
   // The map frame: `T_map_world` (x y z qx qy qz qw) when given, else the floor fit when
-  // fit_floor, else the recording's world. require_floor makes "no floor found" an error.
+  // fit_floor (then, with align_walls, turned about z so that the walls lie along x and y), else
+  // the recording's world. require_floor makes "no floor found" an error.
   std::vector<double> T_map_world;
   bool fit_floor = true;
   bool require_floor = false;
   FloorFitConfig floor;
+  bool align_walls = true;
+  WallAlignmentConfig walls;  // normals from the frames the floor fit samples
   std::string map_frame = "map";
   std::string camera_frame = "camera_optical_frame";
   int start_frame = 0;
@@ -60,12 +64,13 @@ struct PreparedRecording {
   std::string camera_source;  // "preset 'NAME'" or the camera_intrinsic.json read
   Isometry3d T_map_world = Isometry3d::Identity();
   FloorFit floor;                  // floor.message is empty when no fit was run
+  WallAlignment walls;             // walls.message is empty when no alignment was run
   std::string map_source;          // "parameter", "floor fit", "fallback: ...", "identity"
   std::size_t first = 0, end = 0;  // frames [first, end) are played
 };
 
 // What was prepared, as JSON for scripts: format, frames, intrinsics, the map source, the floor
-// fit and T_map_world as [x, y, z, qx, qy, qz, qw].
+// fit, the wall alignment and T_map_world as [x, y, z, qx, qy, qz, qw].
 std::string PreparedRecordingJson(const PreparedRecording& recording);
 
 // Fails on a bad config, a recording that does not open, intrinsics that do not fit the images,

@@ -25,7 +25,7 @@ constexpr char kUsage[] =
     "         ... (publishes the recording on the camera topics in simulated time on /clock)\n"
     "       asu_rgbd_player DIR --bag OUT.bag [--format F] [--depth-encoding E] [--camera NAME]\n"
     "         [--fx F --fy F --cx C --cy C] [--start-frame N] [--max-frames N] [--no-floor-fit]\n"
-    "         [--require-floor] [--T-map-world 'x y z qx qy qz qw'] [--frame-rate HZ]\n"
+    "         [--require-floor] [--no-wall-alignment] [--T-map-world 'x y z qx qy qz qw'] [--frame-rate HZ]\n"
     "         [--depth-units-per-m U] [--info FILE]   (writes a rosbag; no ROS master needed)\n"
     "Layouts, parameters, the floor fit: src/asu_recordings/README.md\n";
 
@@ -36,6 +36,7 @@ void LogPrepared(const asu::recordings::PreparedRecording& rec, std::ostream& ou
       << " fy " << c.fy_px << " cx " << c.cx_px << " cy " << c.cy_px << " (" << rec.camera_source
       << "); map frame: " << rec.map_source;
   if (!rec.floor.message.empty()) out << " (" << rec.floor.message << ")";
+  if (!rec.walls.message.empty()) out << "; " << rec.walls.message;
   const Eigen::Quaterniond q(rec.T_map_world.linear());
   const asu::Vector3d t = rec.T_map_world.translation();
   out << "; T_map_world = [" << t.x() << ", " << t.y() << ", " << t.z() << ", " << q.x() << ", "
@@ -67,6 +68,9 @@ int RunBag(const std::vector<std::string>& args) {
   }
   if (rec.floor.message.size() > 0 && !rec.floor.found) {
     std::cerr << "asu_rgbd_player: WARNING: " << rec.floor.message << "\n";
+  }
+  if (!rec.walls.message.empty() && !rec.walls.found) {
+    std::cerr << "asu_rgbd_player: WARNING: " << rec.walls.message << "\n";
   }
   asu::recordings::PlaybackCounts counts;
   s = asu::recordings::WriteRecordingBag(config, rec, bag, &counts);
@@ -113,6 +117,10 @@ int main(int argc, char** argv) {
   if (!rec.floor.message.empty() && !rec.floor.found) {
     ROS_WARN("asu_rgbd_player: %s; the map is %s. Give ~T_map_world to set it yourself.",
              rec.floor.message.c_str(), rec.map_source.c_str());
+  }
+  if (!rec.walls.message.empty() && !rec.walls.found) {
+    ROS_WARN("asu_rgbd_player: %s. Give ~T_map_world to set the map yourself.",
+             rec.walls.message.c_str());
   }
   asu::recordings::RgbdPlayer player(nh, config, std::move(rec));
   const asu::recordings::PlaybackCounts counts = player.run();

@@ -41,6 +41,7 @@ Status LoadPlayerParams(const ros::NodeHandle& nh, PlayerConfig* p) {
   std::string e;
   FloorFitConfig& f = p->floor;
   RecordingConfig& r = p->recording;
+  WallAlignmentConfig& w = p->walls;
   int seed = static_cast<int>(f.seed);
   const bool ok = ReadParam(nh, "dir", &p->directory, &e) &&
                   ReadParam(nh, "format", &p->format, &e) && ReadParam(nh, "rate", &p->rate, &e) &&
@@ -62,6 +63,13 @@ Status LoadPlayerParams(const ros::NodeHandle& nh, PlayerConfig* p) {
                   ReadParam(nh, "floor_min_camera_height_m", &f.min_camera_height_m, &e) &&
                   ReadParam(nh, "floor_min_inlier_fraction", &f.min_inlier_fraction, &e) &&
                   ReadParam(nh, "floor_seed", &seed, &e) &&
+                  ReadParam(nh, "align_walls", &p->align_walls, &e) &&
+                  ReadParam(nh, "wall_max_tilt_deg", &w.max_tilt_deg, &e) &&
+                  ReadParam(nh, "wall_window_deg", &w.window_deg, &e) &&
+                  ReadParam(nh, "wall_min_normals", &w.min_normals, &e) &&
+                  ReadParam(nh, "wall_min_support", &w.min_support, &e) &&
+                  ReadParam(nh, "wall_patch_radius_m", &w.patch_radius_m, &e) &&
+                  ReadParam(nh, "wall_max_curvature", &w.max_curvature, &e) &&
                   ReadParam(nh, "map_frame", &p->map_frame, &e) &&
                   ReadParam(nh, "camera_frame", &p->camera_frame, &e) &&
                   ReadParam(nh, "start_frame", &p->start_frame, &e) &&
@@ -94,6 +102,8 @@ Status ParsePlayerArgs(const std::vector<std::string>& args, PlayerConfig* p,
     Status s = Status::Ok();
     if (a == "--no-floor-fit") {
       p->fit_floor = false;
+    } else if (a == "--no-wall-alignment") {
+      p->align_walls = false;
     } else if (a == "--require-floor") {
       p->require_floor = true;
     } else if (a.rfind("--", 0) == 0 && !has_value) {

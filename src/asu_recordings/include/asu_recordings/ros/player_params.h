@@ -17,7 +17,8 @@ Status LoadPlayerParams(const ros::NodeHandle& nh, PlayerConfig* config);
 
 // "DIR --bag OUT.bag [--format F] [--depth-encoding E] [--camera NAME] [--fx F --fy F --cx C
 // --cy C] [--max-frames N] [--start-frame N] [--no-floor-fit] [--require-floor]
-// [--T-map-world 'x y z qx qy qz qw'] [--frame-rate HZ] [--depth-units-per-m U] [--info JSON]".
+// [--no-wall-alignment] [--T-map-world 'x y z qx qy qz qw'] [--frame-rate HZ]
+// [--depth-units-per-m U] [--info JSON]".
 Status ParsePlayerArgs(const std::vector<std::string>& args, PlayerConfig* config,
                        std::string* bag_path);
 
