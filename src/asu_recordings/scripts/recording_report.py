@@ -302,8 +302,9 @@ def main():
         lines += ["Player: %s" % summary["player"].get("status", "no status"), ""]
     if "player_info" in summary:
         pi = summary["player_info"]
-        lines += ["Recording: %s. Map frame: %s%s. T_map_world (x y z qx qy qz qw): %s" % (
+        lines += ["Recording: %s. Map frame: %s%s%s. T_map_world (x y z qx qy qz qw): %s" % (
             pi["recording"], pi["map_source"], " (%s)" % pi["floor_message"] if pi["floor_message"] else "",
+            "; %s" % pi["wall_message"] if pi.get("wall_message") else "",
             " ".join("%.4f" % v for v in pi["T_map_world"])), ""]
     if "ground_truth" in summary:
         g = summary["ground_truth"]
