@@ -17,10 +17,14 @@ const char kBenchUsage[] =
     "                          [--world-frames 1500 (alias --bookstore-frames)]\n"
     "                          [--sensor gaussian|kinect_v1|kinect|none (every survey's depth)]\n"
     "                          [--model-library DIR --heldout-models NAME,NAME,...]\n"
+    "                          [--image-model FILE.onnx [--image-every 5]\n"
+    "                           [--image-weights 0,0.5,1,2] [--image-pooling mean|max]]\n"
     "  --world may be repeated: each world is surveyed, labelled once and scored (JSON\n"
     "  \"worlds\", keyed by the file's base name). --model-library/--heldout-models: the test\n"
     "  houses again, furnished from the library restricted to those models (the held-out-model\n"
-    "  split).\n"
+    "  split). --image-model: the 2-D path of issue #19 (every --image-every-th frame through\n"
+    "  the image network, pooled into the voxels, combined with the 3-D labels per weight; JSON\n"
+    "  \"image_fusion\" beside the 3-D figures, which it leaves unchanged).\n"
     "  Seeds default to the \"test\" split of training/splits.json. Exit 0 ok, 1 a run failed,\n"
     "  2 bad arguments.\n";
 
@@ -69,6 +73,25 @@ Status ParseNameList(const std::string& key, const std::string& value,
     start = comma + 1;
   }
   *out = names;
+  return Status::Ok();
+}
+
+// "a,b,c" -> finite numbers >= 0 (at least one).
+Status ParseWeightList(const std::string& key, const std::string& value,
+                       std::vector<double>* out) {
+  std::vector<std::string> items;
+  if (Status s = ParseNameList(key, value, &items); !s.ok()) return s;
+  std::vector<double> weights;
+  for (const std::string& item : items) {
+    errno = 0;
+    char* end = nullptr;
+    const double w = std::strtod(item.c_str(), &end);
+    if (errno != 0 || *end != '\0' || !(w >= 0.0 && w <= 1e6)) {
+      return Status::Error(key + ": expected numbers >= 0, got '" + item + "' in '" + value + "'");
+    }
+    weights.push_back(w);
+  }
+  *out = weights;
   return Status::Ok();
 }
 
@@ -124,6 +147,7 @@ bool ParseSeedList(const std::string& text, std::vector<std::uint32_t>* seeds) {
 }
 
 Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
+  std::string image_option;  // an --image-* option other than --image-model, if any
   for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
     if (key == "--help" || key == "-h") {
@@ -181,10 +205,32 @@ Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
       }
     } else if (key == "--heldout-models") {
       s = ParseNameList(key, value, &o->heldout_models);
+    } else if (key == "--image-model") {
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(value, ec)) {
+        s = Status::Error(key + " " + value + ": no such file");
+      } else {
+        o->image_model_path = value;
+      }
+    } else if (key == "--image-every") {
+      s = ParseInt(key, value, 1, &o->image_every);
+      image_option = key;
+    } else if (key == "--image-weights") {
+      s = ParseWeightList(key, value, &o->image_weights);
+      image_option = key;
+    } else if (key == "--image-pooling") {
+      if (value != "mean" && value != "max") {
+        s = Status::Error(key + ": expected mean or max, got '" + value + "'");
+      }
+      o->image_pooling_max = value == "max";
+      image_option = key;
     } else {
       s = Status::Error(key + ": unknown option");
     }
     if (!s.ok()) return s;
+  }
+  if (!image_option.empty() && o->image_model_path.empty()) {
+    return Status::Error(image_option + ": needs --image-model FILE.onnx");
   }
   if (o->model_library_dir.empty() != o->heldout_models.empty()) {
     return Status::Error(o->model_library_dir.empty()

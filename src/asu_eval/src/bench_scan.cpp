@@ -9,11 +9,20 @@
 namespace asu::semantic {
 
 Status ScoreWholeScan(const BenchScene& scene, const std::shared_ptr<SemanticModel>& model,
-                      const std::unordered_set<InstanceId>& subset, ScanScore* out) {
+                      const std::unordered_set<InstanceId>& subset, ScanScore* out,
+                      const ImageFusionSetup* image, ImageFusionFigures* image_figures) {
   *out = ScanScore();
   Stopwatch fw;
   fusion::TsdfVolume volume{fusion::TsdfConfig()};
-  if (Status s = FuseWholeSurvey(scene, &volume); !s.ok()) {
+  std::unique_ptr<SceneImageFusion> fusion;
+  SurveyFrameCallback on_frame;
+  if (image) {
+    fusion = std::make_unique<SceneImageFusion>(*image, volume.config());
+    on_frame = [&](int i, const sim::RenderedFrame& frame, const Isometry3d& T_map_optical) {
+      return fusion->addFrame(i, frame, scene.render.camera, T_map_optical);
+    };
+  }
+  if (Status s = FuseWholeSurvey(scene, &volume, on_frame); !s.ok()) {
     return Status::Error("fuse: " + s.message());
   }
   out->fuse_seconds = fw.elapsedMs() / 1000.0;
@@ -33,6 +42,7 @@ Status ScoreWholeScan(const BenchScene& scene, const std::shared_ptr<SemanticMod
   for (const ObservedTarget& t : targets) {
     if (subset.count(t.instance_id)) out->subset_confusion.add(t.class_id, t.predicted);
   }
+  if (fusion && image_figures) fusion->score(volume, map, lookup, image_figures);
   out->score_seconds = sw.elapsedMs() / 1000.0;
   return Status::Ok();
 }

@@ -112,6 +112,11 @@ Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& c
 }
 
 Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume) {
+  return FuseWholeSurvey(scene, volume, SurveyFrameCallback());
+}
+
+Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume,
+                       const SurveyFrameCallback& on_frame) {
   sim::Renderer renderer(scene.scene, sim::RendererConfigFor(scene.render));
   const std::unique_ptr<sim::KinectSensor> kinect = sim::MakeKinectSensor(scene.render);
   fusion::TsdfIntegrator integrator;
@@ -127,6 +132,9 @@ Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume) {
                                         &result);
         !s.ok()) {
       return Status::Error("frame " + std::to_string(i) + ": " + s.message());
+    }
+    if (on_frame) {
+      if (Status s = on_frame(static_cast<int>(i), frame, T_map_optical); !s.ok()) return s;
     }
   }
   return Status::Ok();

@@ -23,7 +23,8 @@ nlohmann::json Figures(const ScanScore& s) {
 
 Status RunBenchWorld(const BenchWorld& world, int frames,
                      const std::shared_ptr<SemanticModel>& model, nlohmann::json* entry,
-                     ScanScore* score, const sim::DepthNoiseConfig& sensor) {
+                     ScanScore* score, const sim::DepthNoiseConfig& sensor,
+                     const ImageFusionSetup* image) {
   Stopwatch total;
   DatasetExportConfig dataset;
   dataset.frames = frames;
@@ -33,10 +34,17 @@ Status RunBenchWorld(const BenchWorld& world, int frames,
     return s;
   }
   const double load_s = total.elapsedMs() / 1000.0;
-  if (Status s = ScoreWholeScan(bs, model, {}, score); !s.ok()) {
+  ImageFusionFigures image_figures;
+  if (Status s = ScoreWholeScan(bs, model, {}, score, image, &image_figures); !s.ok()) {
     return Status::Error(world.path + ": " + s.message());
   }
   *entry = Figures(*score);
+  if (image) {
+    (*entry)["image_fusion"] = image_figures.weightsJson();
+    (*entry)["image_fusion_stats"] = image_figures.statsJson(*image);
+    std::printf("%s: image fusion (combined labels per weight):\n%s", world.key.c_str(),
+                image_figures.summary().c_str());
+  }
   (*entry)["world"] = world.path;
   (*entry)["frames"] = frames;
   (*entry)["survey_seed"] = kWorldSurveySeed;
@@ -53,7 +61,7 @@ Status RunBenchWorld(const BenchWorld& world, int frames,
 
 Status RunBenchWorlds(const std::vector<BenchWorld>& worlds, int frames,
                       const std::shared_ptr<SemanticModel>& model, nlohmann::json* j,
-                      const sim::DepthNoiseConfig& sensor) {
+                      const sim::DepthNoiseConfig& sensor, const ImageFusionSetup* image) {
   (*j)["worlds"] = nlohmann::json::object();
   (*j)["bookstore_voxel_accuracy"] = nullptr;
   (*j)["bookstore_mean_iou"] = nullptr;
@@ -71,7 +79,7 @@ Status RunBenchWorlds(const std::vector<BenchWorld>& worlds, int frames,
     }
     nlohmann::json entry;
     ScanScore score;
-    if (Status s = RunBenchWorld(w, frames, model, &entry, &score, sensor); !s.ok()) {
+    if (Status s = RunBenchWorld(w, frames, model, &entry, &score, sensor, image); !s.ok()) {
       if (!bookstore) return s;
       skip(s.message());
       continue;
@@ -106,12 +114,14 @@ void SkipHeldoutModels(const std::string& why, nlohmann::json* j) {
 
 Status RunHeldoutModels(const HeldoutSplit& split, const std::vector<std::uint32_t>& seeds,
                         int frames, const std::shared_ptr<SemanticModel>& model,
-                        nlohmann::json* j, const sim::DepthNoiseConfig& sensor) {
+                        nlohmann::json* j, const sim::DepthNoiseConfig& sensor,
+                        const ImageFusionSetup* image) {
   Stopwatch total;
   DatasetExportConfig dataset;
   dataset.frames = frames;
   dataset.noise = sensor;
   ConfusionMatrix all, objects;
+  ImageFusionFigures image_all;
   nlohmann::json scenes = nlohmann::json::array();
   std::size_t library_objects = 0;
   for (std::uint32_t seed : seeds) {
@@ -120,7 +130,8 @@ Status RunHeldoutModels(const HeldoutSplit& split, const std::vector<std::uint32
     if (Status s = MakeHouseBenchScene(dataset, seed, split.house, &bs); !s.ok()) return s;
     const std::unordered_set<InstanceId> library = MeshInstances(bs.scene);
     ScanScore score;
-    if (Status s = ScoreWholeScan(bs, model, library, &score); !s.ok()) {
+    ImageFusionFigures image_figures;
+    if (Status s = ScoreWholeScan(bs, model, library, &score, image, &image_figures); !s.ok()) {
       return Status::Error("held-out models, seed " + std::to_string(seed) + ": " + s.message());
     }
     all.merge(score.confusion);
@@ -133,6 +144,10 @@ Status RunHeldoutModels(const HeldoutSplit& split, const std::vector<std::uint32
     e["object_voxels"] = score.subset_confusion.total();
     e["object_voxel_accuracy"] = score.subset_confusion.accuracy();
     e["seconds"] = sw.elapsedMs() / 1000.0;
+    if (image) {
+      e["image_fusion"] = image_figures.weightsJson();
+      image_all.merge(image_figures);
+    }
     scenes.push_back(e);
     std::printf("held-out models, seed %u: %zu library objects of %zu, accuracy %.3f, mIoU %.3f, "
                 "library-object voxels %llu, accuracy %.3f, %.0f s\n",
@@ -161,6 +176,12 @@ Status RunHeldoutModels(const HeldoutSplit& split, const std::vector<std::uint32
        "parts; the generator's own furniture has none)"},
       {"scenes", scenes},
       {"seconds", total.elapsedMs() / 1000.0}};
+  if (image) {
+    (*j)["heldout_models"]["image_fusion"] = image_all.weightsJson();
+    (*j)["heldout_models"]["image_fusion_stats"] = image_all.statsJson(*image);
+    std::printf("held-out models: image fusion (combined labels per weight):\n%s",
+                image_all.summary().c_str());
+  }
   std::printf("%s%s", ClassTable("  per class (held-out models, all voxels):", all).c_str(),
               ClassTable("  per class (held-out models, library-object voxels):", objects).c_str());
   return Status::Ok();

@@ -14,6 +14,10 @@
 //   6. --model-library DIR --heldout-models a,b,c: the test houses again, furnished from the
 //      library restricted to those models (kept out of training), scored the same way, also on
 //      the library objects' voxels alone (unseen shapes).
+//   7. --image-model FILE: the image path of issue #19 in every scene above but the windows
+//      (bench_image_fusion.h): every --image-every-th frame through the 2-D network, pooled into
+//      the voxels, the final map's distributions combined with it per --image-weights weight at
+//      read time; "image_fusion" / "image_fusion_stats" beside the 3-D figures (unchanged).
 // Prints a summary and writes the figures as JSON (--json). scripts/bench_semantic.sh runs it with
 // the peer and checks the targets.
 #include <algorithm>
@@ -29,6 +33,7 @@
 #include "asu_fusion/tsdf_integrator.h"
 #include "asu_eval/bench_cubes.h"
 #include "asu_eval/bench_figures.h"
+#include "asu_eval/bench_image_fusion.h"
 #include "asu_eval/bench_map_eval.h"
 #include "asu_eval/bench_options.h"
 #include "asu_eval/bench_scene.h"
@@ -86,8 +91,8 @@ bool SameCounts(const ConfusionMatrix& a, const ConfusionMatrix& b) {
 
 // One test house: online updates, final evaluation, windows, (dump_cubes) the peer's cubes.
 Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
-                const std::shared_ptr<SemanticModel>& model, BenchFigures* figures,
-                nlohmann::json* out) {
+                const std::shared_ptr<SemanticModel>& model, const ImageFusionSetup* image,
+                BenchFigures* figures, ImageFusionFigures* image_figures, nlohmann::json* out) {
   Stopwatch total;
   DatasetExportConfig dataset;
   dataset.frames = opt.frames;
@@ -101,6 +106,8 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
   SemanticMapConfig map_config;
   map_config.relabel_min_input_change = opt.relabel_min_input_change;
   SemanticMap map(model, map_config);
+  std::unique_ptr<SceneImageFusion> image_fusion;
+  if (image) image_fusion = std::make_unique<SceneImageFusion>(*image, volume.config());
   IncrementalMapConfusion scored;  // the current map's confusion
   ConfusionMatrix online;          // pooled over this house's updates
   std::vector<BlockIndex> changed, updated;
@@ -112,6 +119,13 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
     Stopwatch fw;
     if (Status s = survey.fuse(i, &changed); !s.ok()) return Status::Error(where + s.message());
     fuse_ms += fw.elapsedMs();
+    if (image_fusion) {
+      if (Status s = image_fusion->addFrame(i, survey.frame, bs.render.camera,
+                                            bs.poses[i].T_map_optical);
+          !s.ok()) {
+        return Status::Error(where + s.message());
+      }
+    }
     if (++since_update < opt.update_every && i + 1 < opt.frames) continue;
     std::sort(changed.begin(), changed.end(), fusion::BlockIndexLess());
     changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
@@ -155,6 +169,11 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
   figures->objects.true_positives += objects.matched.true_positives;
   figures->identified += objects.identified.identified;
   figures->identified_total += objects.identified.ground_truth;
+  ImageFusionFigures house_image;
+  if (image_fusion) {
+    image_fusion->score(volume, map, lookup, &house_image);
+    image_figures->merge(house_image);
+  }
   eval_ms += ew.elapsedMs();
 
   Stopwatch ww;
@@ -208,6 +227,7 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
             {"semantic", semantic_ms / 1000.0},
             {"eval", eval_ms / 1000.0},
             {"windows", windows_ms / 1000.0}}}};
+  if (image_fusion) (*out)["image_fusion"] = house_image.weightsJson();
   std::printf(
       "seed %u: %.0f m2, %zu blocks, %zu updates, %.1f ms/frame, accuracy %.3f (online %.3f), "
       "mIoU %.3f, objects %d/%d matched (%d predicted), %d windows, %.0f s (fuse %.0f, semantic "
@@ -216,6 +236,7 @@ Status RunHouse(const BenchOptions& opt, std::uint32_t seed, bool dump_cubes,
       cm.accuracy(), online.accuracy(), cm.meanIou(), objects.matched.true_positives,
       objects.matched.ground_truth, objects.matched.predicted, windows, total.elapsedMs() / 1000.0,
       fuse_ms / 1000.0, semantic_ms / 1000.0, eval_ms / 1000.0, windows_ms / 1000.0);
+  if (image_fusion) std::printf("%s", house_image.summary().c_str());
   std::fflush(stdout);
   return Status::Ok();
 }
@@ -330,14 +351,35 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::shared_ptr<SemanticModel> model(std::move(loaded));
+  ImageFusionSetup image_setup;
+  const ImageFusionSetup* image = nullptr;
+  if (!opt.image_model_path.empty()) {
+    ImageModelConfig image_config;
+    image_config.path = opt.image_model_path;
+    image_config.num_threads = opt.threads;
+    std::unique_ptr<ImageModel> image_model;
+    if (Status s = ImageModel::Load(image_config, &image_model); !s.ok()) {
+      std::cerr << "asu_semantic_bench: --image-model: " << s.message() << "\n";
+      return 2;
+    }
+    image_setup.model = std::move(image_model);
+    image_setup.model_path = opt.image_model_path;
+    image_setup.every = opt.image_every;
+    image_setup.weights = opt.image_weights;
+    image_setup.mode = opt.image_pooling_max ? ViewPoolingMode::kMax : ViewPoolingMode::kMean;
+    image = &image_setup;
+  }
 
   Stopwatch total;
   BenchFigures figures;
+  ImageFusionFigures image_figures;
   nlohmann::json scenes = nlohmann::json::array();
   for (std::size_t k = 0; k < opt.seeds.size(); ++k) {
     const bool dump = k + 1 == opt.seeds.size() && !opt.dump_dir.empty();
     nlohmann::json scene;
-    if (Status s = RunHouse(opt, opt.seeds[k], dump, model, &figures, &scene); !s.ok()) {
+    if (Status s = RunHouse(opt, opt.seeds[k], dump, model, image, &figures, &image_figures,
+                            &scene);
+        !s.ok()) {
       std::cerr << "asu_semantic_bench: " << s.message() << "\n";
       return 1;
     }
@@ -348,13 +390,22 @@ int main(int argc, char** argv) {
   nlohmann::json j = figures.toJson(window_config, opt.threads);
   std::printf("%s",
               ClassTable("  per class (test houses, fully scanned):", figures.final_cm).c_str());
-  if (Status s = RunBenchWorlds(worlds, opt.world_frames, model, &j, opt.sensor); !s.ok()) {
+  if (image) {
+    j["image_fusion"] = image_figures.weightsJson();
+    j["image_fusion_stats"] = image_figures.statsJson(*image);
+    std::printf("  image fusion (test houses, fully scanned, combined labels per weight):\n%s",
+                image_figures.summary().c_str());
+  }
+  if (Status s = RunBenchWorlds(worlds, opt.world_frames, model, &j, opt.sensor, image);
+      !s.ok()) {
     std::cerr << "asu_semantic_bench: " << s.message() << "\n";
     return 1;
   }
   if (opt.model_library_dir.empty()) {
     SkipHeldoutModels("no --model-library", &j);
-  } else if (Status s = RunHeldoutModels(heldout, opt.seeds, opt.frames, model, &j, opt.sensor); !s.ok()) {
+  } else if (Status s = RunHeldoutModels(heldout, opt.seeds, opt.frames, model, &j, opt.sensor,
+                                         image);
+             !s.ok()) {
     std::cerr << "asu_semantic_bench: " << s.message() << "\n";
     return 1;
   }

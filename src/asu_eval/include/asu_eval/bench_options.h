@@ -36,6 +36,12 @@ struct BenchOptions {
   // Held-out-model split: the test houses furnished with these models of the library only.
   std::string model_library_dir;            // empty = no held-out-model split
   std::vector<std::string> heldout_models;  // model folder names (--heldout-models a,b,c)
+  // The image path (bench_image_fusion.h, issue #19): the 2-D model, run on every
+  // image_every-th survey frame of every scene, pooled, combined with each weight at read time.
+  std::string image_model_path;                       // empty = no image path
+  int image_every = 5;
+  std::vector<double> image_weights = {0.0, 0.5, 1.0, 2.0};
+  bool image_pooling_max = false;                     // --image-pooling max (default mean)
   bool help = false;
 };
 
@@ -54,7 +60,8 @@ bool ParseSeedList(const std::string& text, std::vector<std::uint32_t>* seeds);
 
 // Parses argv over the defaults already in *options. Errors name the option (and, for --world and
 // --model-library, the missing file); --world may be given any number of times, two worlds with
-// the same base name are an error; --model-library and --heldout-models go together.
+// the same base name are an error; --model-library and --heldout-models go together;
+// --image-every, --image-weights and --image-pooling need --image-model.
 Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* options);
 
 // The "test" seeds of a splits.json file ({"test": {"seeds": "3000-3009"}, ...}).

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "asu_core/class_catalog.h"
+#include "asu_eval/bench_image_fusion.h"
 #include "asu_eval/bench_map_eval.h"
 #include "asu_eval/bench_scene.h"
 #include "asu_eval/confusion_matrix.h"
@@ -27,9 +28,12 @@ struct ScanScore {
 // Fuses every frame of the scene's survey (FuseWholeSurvey), labels the volume once (markAll +
 // update with `model`) and scores it against the ground truth (AddMapConfusion); the target
 // voxels of the instances in `subset` are also counted into subset_confusion. Errors name the
-// step.
+// step. With `image` (bench_image_fusion.h), the survey's frames also go through the image path
+// and the combined figures are added to *image_figures; the 3-D figures stay the same.
 Status ScoreWholeScan(const BenchScene& scene, const std::shared_ptr<SemanticModel>& model,
-                      const std::unordered_set<InstanceId>& subset, ScanScore* out);
+                      const std::unordered_set<InstanceId>& subset, ScanScore* out,
+                      const ImageFusionSetup* image = nullptr,
+                      ImageFusionFigures* image_figures = nullptr);
 
 // The instances with at least one mesh part: the furniture models of a model library (the
 // generator builds its own furniture from boxes, cylinders and spheres).

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -56,5 +57,12 @@ Status MakeWorldBenchScene(const std::string& path, const DatasetExportConfig& c
 // colour into *volume (the whole scan at once, for tools and tests that need only the result).
 // Errors name the frame.
 Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume);
+
+// The same, calling on_frame (when set) with each frame's index, the frame as integrated (depth
+// after the sensor model) and its pose after the frame is integrated; its error stops the survey.
+using SurveyFrameCallback =
+    std::function<Status(int i, const sim::RenderedFrame& frame, const Isometry3d& T_map_optical)>;
+Status FuseWholeSurvey(const BenchScene& scene, fusion::TsdfVolume* volume,
+                       const SurveyFrameCallback& on_frame);
 
 }  // namespace asu::semantic
