@@ -8,7 +8,7 @@ ROOT="$2"
 tools=(
   asu_sim/asu_scene_tool asu_sim/asu_sim_bench
   asu_fusion/asu_volume_tool
-  asu_eval/asu_semantic_dataset asu_eval/asu_semantic_bench
+  asu_eval/asu_semantic_dataset asu_eval/asu_semantic_image_dataset asu_eval/asu_semantic_bench
   asu_eval/asu_semantic_object_sweep
   asu_telemetry/asu_monitor asu_telemetry/asu_report asu_telemetry/asu_synthetic_run
   asu_telemetry/asu_telemetry_bench asu_telemetry/plot_report.py
@@ -18,7 +18,8 @@ tools=(
   asu_recordings/asu_sim_recording asu_recordings/recording_report.py
 )
 scripts=(demo.sh test.sh build.sh setup.sh map_recording.sh train_semantic.sh bench_semantic.sh bench_mapping.sh
-  bench_planner.sh bench_sim.sh bench_exploration.sh bench_snapshot.sh)
+  bench_planner.sh bench_sim.sh bench_exploration.sh bench_snapshot.sh bench_recording.sh bench_recording.py
+  train_image.sh)
 failed=0
 check() {  # check NAME WORD CMD...: exit 0, and WORD (the tool's name, or "") on stdout
   local name="$1" word="$2" out rc
