@@ -3,8 +3,11 @@
 asu_sim_recording in each layout (TUM, Redwood, 7-Scenes; a recording world tilted against the
 simulator's map), mapped by the player, fusion, occupancy and semantic nodes; every output file is
 there and well-formed, the floor was found, and the labelled voxels lie on the simulator's
-ground-truth surface (which checks poses, depth scale and floor fit together). Then the real TUM
-frame pair as a one-frame recording (skipped when ../shared is absent)."""
+ground-truth surface (which checks poses, depth scale and floor fit together), and the report's
+two figures without ground truth (the floor plane's share labelled floor, the bounding wall planes'
+share labelled wall) are there as shares; their targets are not asserted here (the labelling is
+the network's). Then the real TUM frame pair as a one-frame recording (skipped when ../shared is
+absent)."""
 import json
 import os
 import shutil
@@ -52,6 +55,25 @@ class MapRecordingTest(unittest.TestCase):
         with open(os.path.join(out, "summary.json")) as f:
             return json.load(f)
 
+    def check_room_figures(self, s, walls_required):
+        """Both figures are in summary.json as numbers in [0, 1] (the wall figure may be None
+        when walls_required is false, and then no wall plane was found)."""
+        for key in ("floor_plane_labelled_floor", "wall_planes_labelled_wall"):
+            self.assertIn(key, s)
+        room = s["room_planes"]
+        floor = s["floor_plane_labelled_floor"]
+        self.assertIsInstance(floor, float, room["floor_source"])
+        self.assertTrue(0.0 <= floor <= 1.0, floor)
+        self.assertGreater(room["floor_plane_voxels"], 0)
+        wall = s["wall_planes_labelled_wall"]
+        if wall is None and not walls_required:
+            self.assertEqual(room["wall_planes"], [])
+            return
+        self.assertIsInstance(wall, float, room["vertical_planes_not_bounding"])
+        self.assertTrue(0.0 <= wall <= 1.0, wall)
+        self.assertGreater(room["wall_plane_voxels"], 0)
+        self.assertGreater(len(room["wall_planes"]), 0)
+
     def map_sim_recording(self, layout, seed):
         seq = os.path.join(self.tmp, "seq_" + layout)
         out = os.path.join(self.tmp, "out_" + layout)
@@ -75,6 +97,7 @@ class MapRecordingTest(unittest.TestCase):
         gt = s["ground_truth"]
         self.assertGreater(gt["on_surface_fraction"], 0.95, gt)
         self.assertGreater(gt["accuracy_by_true_class"].get("floor", 0.0), 0.8, gt)
+        self.check_room_figures(s, walls_required=True)
 
     def test_tum(self):
         self.map_sim_recording("tum", 1)
@@ -106,6 +129,8 @@ class MapRecordingTest(unittest.TestCase):
         self.assertEqual(s["fusion"]["frames_integrated"], 1)
         self.assertGreater(s["labelled_voxels"], 500)
         self.assertGreater(s["class_shares"].get("floor", 0.0), 0.05)
+        # One frame of a desk: a floor, but no large wall plane need be in view.
+        self.check_room_figures(s, walls_required=False)
 
 
 if __name__ == "__main__":
