@@ -7,6 +7,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>python3-numpy</test_depend>
   <exec_depend>asu_sim</exec_depend>
   <exec_depend>asu_msgs</exec_depend>
   <exec_depend>asu_fusion</exec_depend>
