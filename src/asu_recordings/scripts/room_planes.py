@@ -17,7 +17,9 @@ floor_plane_labelled_floor
 
 wall_planes_labelled_wall
     The share labelled wall of the voxels on the room's bounding vertical planes. Planes are
-    found without labels on the vertical-surface voxels (those that stack, see above): a Hough
+    found without labels on the vertical-surface voxels (those that stack, see above; less the
+    junctions: a stack's end voxel with a horizontal surface voxel beside it at its height, i.e.
+    the edge of the floor or the ceiling where it meets the wall, or the wall's own foot): a Hough
     transform over vertical planes (normal horizontal, 1 deg steps, 5 cm offset bins, a peak is
     the vote of the voxels within inlier_distance_m = 1.5 voxels), refined by least squares on
     its inliers (still vertical), split along the plane where its inliers leave a gap wider than
@@ -82,16 +84,39 @@ def _keys(ijk):
     return (o[:, 0] << 42) | (o[:, 1] << 21) | o[:, 2]
 
 
-def vertical_mask(ijk):
-    """True where the voxel's column holds a surface voxel directly above or below it."""
+def _lookup(ijk):
+    """keys of ijk and a function telling which keys are among them."""
     keys = _keys(ijk)
     order = np.sort(keys)
 
     def present(k):
+        if not len(order):
+            return np.zeros(len(k), bool)
         pos = np.minimum(np.searchsorted(order, k), len(order) - 1)
         return order[pos] == k
 
-    return present(keys + 1) | present(keys - 1) if len(keys) else np.zeros(0, bool)
+    return keys, present
+
+
+def vertical_mask(ijk):
+    """True where the voxel's column holds a surface voxel directly above or below it."""
+    keys, present = _lookup(ijk)
+    return present(keys + 1) | present(keys - 1)
+
+
+def junction_mask(ijk, vertical):
+    """Vertical voxels at an end of their column's stack with a horizontal surface voxel beside
+    them at the same height (one of the 8 around): where a wall meets the floor or the ceiling,
+    the edge of the horizontal surface, left out of the wall planes."""
+    keys, present = _lookup(ijk)
+    above, below = present(keys + 1), present(keys - 1)
+    _, horizontal = _lookup(ijk[~vertical])
+    beside = np.zeros(len(ijk), bool)
+    for dx in (-1, 0, 1):
+        for dy in (-1, 0, 1):
+            if dx or dy:
+                beside |= horizontal(keys + (dx << 42) + (dy << 21))
+    return vertical & ~(above & below) & beside
 
 
 def floor_plane_mask(ijk, vertical, cfg):
@@ -151,7 +176,7 @@ def find_vertical_planes(xyz, cfg=None, ijk=None, vertical=None):
         vertical = vertical_mask(ijk)
     v, inl = cfg.voxel_m, cfg.inlier_distance_m
     xy_all, z_all = xyz[:, :2], xyz[:, 2]
-    available = vertical.copy()
+    available = vertical & ~junction_mask(ijk, vertical)
     # A segment of min_area_m2 has at least that many cells, so at least as many voxels; the
     # peak's window may miss a few of the refined inliers: stop well below.
     min_votes = 0.5 * cfg.min_area_m2 / (v * v)

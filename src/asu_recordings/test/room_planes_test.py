@@ -104,14 +104,16 @@ class RoomPlanesTest(unittest.TestCase):
         self.assertIn("fitted", self.fig["floor_source"])
 
     def test_wall_figure_exact(self):
-        # All wall voxels (the west wall behind cabinet A hidden), and the 36 voxels of cabinet
-        # A's two sides that touch the west wall (one voxel from its plane, stacked).
-        walls = 2 * 100 * 50 + 80 * 50 + (80 * 50 - 24 * 18)
-        self.assertEqual(self.fig["wall_plane_voxels"], walls + 36)
-        self.assertEqual(self.fig["wall_planes_labelled_wall"], (walls - 400) / (walls + 36))
+        # All wall voxels (the west wall behind cabinet A hidden) but their feet beside the floor
+        # (junctions: 56 + 80 + 100 + 100 columns), and the voxels of cabinet A's two sides that
+        # touch the west wall (one voxel from its plane, stacked), their feet and tops excepted
+        # (junctions with the floor and with the cabinet's top).
+        walls = 2 * 100 * 50 + 80 * 50 + (80 * 50 - 24 * 18) - (56 + 80 + 100 + 100)
+        self.assertEqual(self.fig["wall_plane_voxels"], walls + 32)
+        self.assertEqual(self.fig["wall_planes_labelled_wall"], (walls - 400) / (walls + 32))
         planes = self.fig["wall_planes"]
         self.assertEqual(len(planes), 4, planes)
-        self.assertEqual(sum(p["voxels"] for p in planes), walls + 36)
+        self.assertEqual(sum(p["voxels"] for p in planes), walls + 32)
         # Normals into the room; offsets n.p of the wall voxels' centres (the voxels one voxel
         # off a wall, cabinet A's sides and the neighbouring walls' ends, pull a fit by < 2 mm).
         for ex, ey, ed in ((1.0, 0.0, -0.025), (-1.0, 0.0, -5.025), (0.0, 1.0, -0.025),
@@ -120,7 +122,7 @@ class RoomPlanesTest(unittest.TestCase):
             self.assertEqual(len(match), 1, planes)
             self.assertAlmostEqual(match[0]["offset_m"], ed, delta=0.002)
             self.assertEqual(match[0]["behind_share"], 0.0)
-            self.assertAlmostEqual(match[0]["height_m"], 2.5)
+            self.assertAlmostEqual(match[0]["height_m"], 2.45)  # the foot is a junction
 
     def test_free_standing_cabinet_is_no_wall(self):
         # Its front (x = 2.525 m, 1.6 m x 1.8 m) is large enough, but the room behind it is seen.
@@ -129,7 +131,7 @@ class RoomPlanesTest(unittest.TestCase):
         self.assertEqual(len(fronts), 1, self.fig["vertical_planes_not_bounding"])
         self.assertFalse(fronts[0]["bounding"])
         self.assertGreater(fronts[0]["behind_share"], 0.2)
-        self.assertAlmostEqual(fronts[0]["area_m2"], 32 * 36 * V * V)
+        self.assertAlmostEqual(fronts[0]["area_m2"], 32 * 34 * V * V)  # foot and top rows: junctions
         for p in self.fig["wall_planes"]:
             self.assertFalse(abs(abs(p["offset_m"]) - 2.525) < 0.1 or abs(abs(p["offset_m"]) - 3.075) < 0.1)
 
@@ -152,19 +154,22 @@ class RoomPlanesTest(unittest.TestCase):
         self.assertLessEqual(fig["floor_plane_voxels"], floor + rug)
         self.assertGreater(fig["floor_plane_voxels"], 0.97 * (floor + rug))
         self.assertAlmostEqual(fig["floor_plane_labelled_floor"], floor / (floor + rug), delta=0.002)
-        # Walls: every wall voxel and the mislabelled patch on the four planes; a few more: the
-        # ceiling's voxels on top of a wall's column (the staircase puts some there) and cabinet
-        # A's sides against the west wall.
+        # Walls: every wall voxel but the feet beside the floor, and the mislabelled patch, on
+        # the four planes, and a few of cabinet A's sides against the west wall; no ceiling voxel
+        # (the staircase puts some on top of a wall's column: junctions).
         yaw = np.deg2rad(30.0)
         local = xyz[:, :2] - centre
         x_room = np.cos(yaw) * local[:, 0] + np.sin(yaw) * local[:, 1] + 2.5
-        walls = int((cls == WALL).sum())
+        ijk = np.floor(xyz / V).astype(np.int64)
+        walls = int(((cls == WALL) & (ijk[:, 2] > 0)).sum())
         patch = int(((cls == CABINET) & (np.abs(x_room - (5.0 + C)) < V)).sum())
         self.assertGreater(patch, 400)
         on_planes = fig["wall_plane_voxels"]
-        self.assertAlmostEqual(fig["wall_planes_labelled_wall"] * on_planes, walls, places=6)
-        self.assertGreaterEqual(on_planes, walls + patch)
-        self.assertLess(on_planes, walls + patch + 0.02 * walls)
+        labelled = fig["wall_planes_labelled_wall"] * on_planes
+        self.assertGreaterEqual(labelled, walls - 1e-6)
+        self.assertLess(labelled, walls + 0.01 * walls)
+        self.assertGreaterEqual(on_planes, labelled + patch - 1e-6)
+        self.assertLess(on_planes, labelled + patch + 100)
 
     def test_no_floor_no_floor_figure(self):
         for info in (FALLBACK, None, {"map_source": "identity (the recording's world)",
