@@ -49,6 +49,10 @@ TEST(PrepareRecording, FitsTheFloorAndAutoDetects) {
   const std::string json = PreparedRecordingJson(rec);
   EXPECT_NE(json.find("\"format\": \"tum\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"floor_found\": true"), std::string::npos) << json;
+  // A floor and no walls: the heading is kept, and the JSON says so.
+  EXPECT_FALSE(rec.walls.found);
+  EXPECT_NE(json.find("\"walls_aligned\": false"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"wall_message\": \"walls not aligned"), std::string::npos) << json;
   EXPECT_NE(json.find("\"T_map_world\": ["), std::string::npos) << json;
   EXPECT_NE(json.find("\"fx_px\": 525"), std::string::npos) << json;
 }

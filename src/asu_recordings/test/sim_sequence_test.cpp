@@ -65,6 +65,49 @@ TEST_P(SimSequence_, ReadBackAndFloorFound) {
   }
 }
 
+// The simulator's houses have their walls along its map's axes, and the recording's world is
+// turned by 46 deg (and tilted) against that map: the prepared map frame, which the player
+// publishes, has the floor at z = 0 and the walls along x and y again, for a level and a
+// pitched camera.
+class SimWalls : public ::testing::TestWithParam<double> {};
+
+TEST_P(SimWalls, PreparedMapIsWallAligned) {
+  testing::TempDir dir;
+  SimSequenceConfig config;
+  config.directory = dir.str();
+  config.frames = 60;
+  config.floor_area_m2 = 30.0;
+  config.pitch_down_rad = GetParam() * M_PI / 180.0;
+  config.write_ground_truth = false;
+  SimSequence written;
+  ASSERT_TRUE(WriteSimSequence(config, &written).ok());
+  PlayerConfig player;
+  player.directory = dir.str();
+  player.floor.num_frames = 12;
+  player.floor.frame_stride = 5;
+  PreparedRecording rec;
+  const Status s = PrepareRecording(player, &rec);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_TRUE(rec.floor.found) << rec.floor.message;
+  ASSERT_TRUE(rec.walls.found) << rec.walls.message;
+  EXPECT_GT(rec.walls.support, 0.5) << rec.walls.message;
+  const Isometry3d T = rec.T_map_world * config.T_world_map;  // map <- simulator's map
+  EXPECT_LT(std::acos(std::min(1.0, T.linear()(2, 2))) * 180.0 / M_PI, 1.0);
+  EXPECT_NEAR((T * Vector3d(1, 1, 0)).z(), 0.0, 0.015);
+  const double yaw_deg = YawOf(T) * 180.0 / M_PI;
+  EXPECT_NEAR(std::remainder(yaw_deg, 90.0), 0.0, 1.0) << rec.walls.message;
+  // Without the alignment the map keeps the world's heading, ~45 deg off the walls.
+  player.align_walls = false;
+  PreparedRecording plain;
+  ASSERT_TRUE(PrepareRecording(player, &plain).ok());
+  EXPECT_TRUE(plain.walls.message.empty());
+  EXPECT_GT(std::abs(std::remainder(YawOf(plain.T_map_world * config.T_world_map) * 180.0 / M_PI,
+                                    90.0)),
+            30.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pitch, SimWalls, ::testing::Values(0.0, 20.0));
+
 INSTANTIATE_TEST_SUITE_P(Layouts, SimSequence_,
                          ::testing::Values(RecordingFormat::kTum, RecordingFormat::kRedwood,
                                            RecordingFormat::kSevenScenes));

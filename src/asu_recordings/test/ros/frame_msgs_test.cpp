@@ -147,9 +147,10 @@ TEST(PlayerArgs, CommandLineModeNeedsAFolderAndABag) {
   std::string bag;
   ASSERT_TRUE(
       ParsePlayerArgs({"/data/seq", "--bag", "/tmp/o.bag", "--format", "tum", "--max-frames", "5",
-                       "--no-floor-fit", "--T-map-world", "0 0 1 0 0 0 1"},
+                       "--no-floor-fit", "--no-wall-alignment", "--T-map-world", "0 0 1 0 0 0 1"},
                       &c, &bag)
           .ok());
+  EXPECT_FALSE(c.align_walls);
   EXPECT_EQ(c.directory, "/data/seq");
   EXPECT_EQ(bag, "/tmp/o.bag");
   EXPECT_EQ(c.max_frames, 5);
