@@ -58,6 +58,11 @@ if(CATKIN_ENABLE_TESTING)
   # Test helpers of the packages under evaluation: the shipped model, the synthetic room.
   target_include_directories(asu_eval_test PRIVATE ${ASU_SEMANTIC_DIR}/test
                              ${PACKAGE_REAL_DIR}/../asu_occupancy/test)
+  # asu_semantic_bench end to end with the fixture image model: weight 0 = the 3-D figures.
+  add_test(NAME asu_semantic_bench_image_fusion
+           COMMAND ${PACKAGE_REAL_DIR}/test/bench_image_fusion_e2e.sh
+                   $<TARGET_FILE:asu_semantic_bench>
+                   ${ASU_SEMANTIC_DIR}/test/fixtures/image_17_classes.onnx)
   # The whole training pipeline (dataset tool, PyTorch training, ONNX export checked against
   # OpenCV DNN) on a tiny dataset: seconds. Needs the dataset tool built first.
   add_test(NAME asu_semantic_training_smoke
