@@ -13,10 +13,23 @@ namespace {
 
 constexpr int K = kNumClasses;
 
-bool VoxelLess(const VoxelIndex& a, const VoxelIndex& b) {
-  if (a.x() != b.x()) return a.x() < b.x();
-  if (a.y() != b.y()) return a.y() < b.y();
-  return a.z() < b.z();
+// Voxel indices within +-2^20 (52 km at 5 cm) pack into 63 bits, ordered like (x, y, z).
+constexpr int kKeyBits = 21;
+constexpr int kKeyOffset = 1 << (kKeyBits - 1);
+constexpr std::uint64_t kKeyMask = (1ull << kKeyBits) - 1;
+
+bool Packable(const VoxelIndex& v) {
+  return (v.array() >= -kKeyOffset).all() && (v.array() < kKeyOffset).all();
+}
+std::uint64_t Pack(const VoxelIndex& v) {
+  return (static_cast<std::uint64_t>(v.x() + kKeyOffset) << (2 * kKeyBits)) |
+         (static_cast<std::uint64_t>(v.y() + kKeyOffset) << kKeyBits) |
+         static_cast<std::uint64_t>(v.z() + kKeyOffset);
+}
+VoxelIndex Unpack(std::uint64_t k) {
+  return VoxelIndex(static_cast<int>((k >> (2 * kKeyBits)) & kKeyMask) - kKeyOffset,
+                    static_cast<int>((k >> kKeyBits) & kKeyMask) - kKeyOffset,
+                    static_cast<int>(k & kKeyMask) - kKeyOffset);
 }
 
 // The 26 neighbour offsets by ring: 6 faces, 12 edges, 8 corners (a fixed order).
@@ -109,23 +122,27 @@ Status ViewPooling::addView(const DepthImageView& depth, const PinholeCamera& ca
       const double centre = 0.5 * (f - 1);
       const Eigen::Vector3d p_map =
           T_map_optical * camera.backProject(cx * f + centre, cy * f + centre, z);
-      hits_.push_back({VoxelIndexOf(p_map, s), cx + kImageWidthPx * cy});
+      const VoxelIndex voxel = VoxelIndexOf(p_map, s);
+      if (!Packable(voxel)) {  // beyond +-52 km at 5 cm: not a room
+        ++st.cells_out_of_range;
+        continue;
+      }
+      hits_.push_back({Pack(voxel), cx + kImageWidthPx * cy});
       ++st.cells_used;
     }
-  std::stable_sort(hits_.begin(), hits_.end(),
-                   [](const Hit& a, const Hit& b) { return VoxelLess(a.voxel, b.voxel); });
+  std::sort(hits_.begin(), hits_.end());  // (voxel, cell) keys are unique: a total order
   float mean[K];
   for (std::size_t i = 0; i < hits_.size();) {
     std::size_t j = i;
     std::fill(mean, mean + K, 0.0f);
-    while (j < hits_.size() && hits_[j].voxel == hits_[i].voxel) {
+    while (j < hits_.size() && hits_[j].key == hits_[i].key) {
       const float* p = prob + static_cast<std::size_t>(hits_[j].cell) * K;
       for (int k = 0; k < K; ++k) mean[k] += p[k];
       ++j;
     }
     const float inv = 1.0f / static_cast<float>(j - i);
     for (int k = 0; k < K; ++k) mean[k] *= inv;
-    accumulate(hits_[i].voxel, mean);
+    accumulate(Unpack(hits_[i].key), mean);
     ++st.voxels_hit;
     i = j;
   }
@@ -139,7 +156,11 @@ void ViewPooling::accumulate(const VoxelIndex& v, const float* view_mean) {
   const BlockIndex bi = BlockIndexOf(v, b);
   const VoxelIndex local = v - bi * b;
   const int linear = local.x() + b * (local.y() + b * local.z());
-  Block& block = blocks_[bi];
+  if (!last_block_ || last_index_ != bi) {
+    last_block_ = &blocks_[bi];
+    last_index_ = bi;
+  }
+  Block& block = *last_block_;
   if (block.slot.empty()) block.slot.assign(static_cast<std::size_t>(b) * b * b, -1);
   std::int16_t& slot = block.slot[linear];
   if (slot < 0) {
@@ -235,6 +256,7 @@ std::size_t ViewPooling::memoryBytes() const {
 
 void ViewPooling::clear() {
   blocks_.clear();
+  last_block_ = nullptr;
   num_views_ = 0;
   num_voxels_ = 0;
 }

@@ -97,6 +97,19 @@ TEST(ImageModel, DownsamplesAnyFourToThreeImageByAreaMeans) {
   EXPECT_FALSE(model->infer(big.data(), 80, 60, &b).ok());
 }
 
+// The fixture of the image training pipeline (training/train_image.py) has the same contract.
+TEST(ImageModel, TheTrainingPipelinesFixtureLoads) {
+  std::unique_ptr<ImageModel> model;
+  ImageModelConfig config;
+  config.path = std::string(ASU_SEMANTIC_MODEL_DIR) + "/image_test_fixture.onnx";
+  const Status s = ImageModel::Load(config, &model);
+  ASSERT_TRUE(s.ok()) << s.message();
+  std::vector<std::uint8_t> rgb(3 * 640 * 480, 90);
+  std::vector<float> prob;
+  ASSERT_TRUE(model->infer(rgb.data(), 640, 480, &prob).ok());
+  EXPECT_EQ(prob.size(), static_cast<std::size_t>(kImageCells) * kNumClasses);
+}
+
 void ExpectRefused(const std::string& path, const std::string& what) {
   std::unique_ptr<ImageModel> model;
   ImageModelConfig config;

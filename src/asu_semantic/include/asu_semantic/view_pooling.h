@@ -94,12 +94,15 @@ class ViewPooling {
     std::vector<std::uint32_t> views;  // entries
   };
   struct Hit {
-    VoxelIndex voxel;
+    std::uint64_t key;  // the voxel's indices, 21 bits each (offset), ordered x, y, z
     int cell;
+    bool operator<(const Hit& o) const { return key != o.key ? key < o.key : cell < o.cell; }
   };
   // The voxel's accumulator and views, or nullptr.
   const float* find(const VoxelIndex& v, std::uint32_t* views) const;
   void accumulate(const VoxelIndex& v, const float* view_mean);
+  Block* last_block_ = nullptr;  // accumulate's cache (pointers into blocks_ stay valid)
+  BlockIndex last_index_;
 
   ViewPoolingConfig config_;
   std::unordered_map<BlockIndex, Block, IndexHash> blocks_;
