@@ -202,14 +202,17 @@ def cpu_totals(samples, clk_tck):
     return {g: round(v / clk_tck, 2) for g, v in totals.items()}
 
 
-def read_diagnostics(bag_path):
-    """'fusion' / 'occupancy' -> last value per key, and the per-period frame ages (ms)."""
+def read_diagnostics(bag_path, last_stamp_s=None):
+    """'fusion' / 'occupancy' -> last value per key, and the per-period frame ages (ms) up to the
+    period that holds the last frame (after it the player's clock, if it was behind, races to
+    catch up, and a frame still queued looks seconds old in simulated time)."""
     import rosbag
     tasks = {": integration": "fusion", ": insertion": "occupancy"}
     last = {"fusion": {}, "occupancy": {}}
     ages = {"fusion": [], "occupancy": []}
     with rosbag.Bag(bag_path) as bag:
-        for _, msg, _ in bag.read_messages(topics=["/diagnostics"]):
+        for _, msg, t in bag.read_messages(topics=["/diagnostics"]):
+            playing = last_stamp_s is None or t.to_sec() <= last_stamp_s + 1.5
             for st in msg.status:
                 node = next((n for k, n in tasks.items() if st.name.endswith(k)), None)
                 if node is None:
@@ -217,7 +220,7 @@ def read_diagnostics(bag_path):
                 values = {kv.key: kv.value for kv in st.values}
                 last[node] = values
                 processed = values.get("rate_hz/integrated" if node == "fusion" else "rate_hz/inserted")
-                if processed is not None and float(processed) > 0:
+                if playing and processed is not None and float(processed) > 0:
                     ages[node].append(float(values.get("latency_ms/frame_age", "nan")))
     return last, ages
 
@@ -279,7 +282,7 @@ def collect(args):
     last_diag, ages = {"fusion": {}, "occupancy": {}}, {"fusion": [], "occupancy": []}
     bag_path = os.path.join(args.run, "run.bag")
     try:
-        last_diag, ages = read_diagnostics(bag_path)
+        last_diag, ages = read_diagnostics(bag_path, probe["frames"][-1][1] if probe["frames"] else None)
     except Exception as e:  # a bag cut short still leaves the status figures
         print("bench_recording: %s: %s" % (bag_path, e), file=sys.stderr)
     for node, done, work in (("fusion", "frames_integrated", "integrate"),
