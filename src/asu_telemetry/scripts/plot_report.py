@@ -3,9 +3,11 @@
 
 Reads the series.json asu_report exported from the LCM log and, with --bag, the rosbag of the run
 (python3-rosbag): the bag's topic rates and gaps, and map layers the LCM log lacks (the last
-obstacle_map, the robot's path from ground_truth/odom). Writes progress.png, stage_times.png,
-rates.png, map.png (and bag_rates.png with a bag) into --out, and plots.json listing what was
-written, the bag's figures and any error, which asu_report puts into report.md.
+obstacle_map, the robot's path from ground_truth/odom). Writes progress.png (the referee's score
+when the log has one, else the planner's own figures), planner.png (with a referee: the planner's
+known volume and remaining information), stage_times.png, rates.png, map.png (and bag_rates.png
+with a bag) into --out, and plots.json listing what was written, the bag's figures and any error,
+which asu_report puts into report.md.
 """
 import argparse
 import json
@@ -30,8 +32,8 @@ def save(fig, out_dir, name, written):
     written.append(name)
 
 
-def plot_progress(s, out_dir, written):
-    """Distance travelled, coverage and entropy against simulated time."""
+def plot_planner(s, out_dir, written, name, title):
+    """Distance travelled and the planner's own figures (known volume, remaining information)."""
     fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     pose = s["pose"] if s["pose"]["t_s"] else s["ground_truth"]
     t = np.asarray(pose["t_s"], dtype=float)
@@ -41,15 +43,15 @@ def plot_progress(s, out_dir, written):
         steps[steps > 1.0] = 0.0  # resets, as asu_report counts them
         axes[0].plot(t, np.concatenate([[0.0], np.cumsum(steps)]), color="tab:blue")
     axes[0].set_ylabel("distance (m)")
-    cov = s["coverage"]
-    if cov["t_s"]:
-        axes[1].plot(cov["t_s"], 100.0 * np.asarray(cov["coverage_fraction"]), color="tab:green")
-    axes[1].set_ylabel("coverage (%)")
-    for key, label in (("planner_entropy", "planner (total)"),
-                       ("occupancy_entropy", "occupancy"), ("semantic_entropy", "semantic")):
+    known = s["known_volume"]
+    if known["t_s"]:
+        axes[1].plot(known["t_s"], 100.0 * np.asarray(known["fraction"]), color="tab:green")
+    axes[1].set_ylabel("known volume\n(% of the planner's\nbounding box)")
+    for key, label in (("planner_entropy", "planner (weighted, + frontier)"),
+                       ("occupancy_entropy", "occupancy map"), ("semantic_entropy", "semantic map")):
         if s[key]["t_s"]:
             axes[2].plot(s[key]["t_s"], s[key]["nats"], label=label)
-    axes[2].set_ylabel("entropy (nats)")
+    axes[2].set_ylabel("remaining information\n(occupancy / semantic\nentropy, nats)")
     axes[2].set_xlabel("simulated time (s)")
     if axes[2].lines:
         axes[2].legend(loc="upper right")
@@ -57,8 +59,47 @@ def plot_progress(s, out_dir, written):
         ax.grid(True, alpha=0.3)
         if not ax.lines:
             ax.text(0.5, 0.5, "no data in the log", transform=ax.transAxes, ha="center", va="center")
-    fig.suptitle("Run progress")
+    fig.suptitle(title)
+    save(fig, out_dir, name, written)
+
+
+def plot_referee(ref, out_dir, written):
+    """The referee's score against simulated time (left) and distance travelled (right)."""
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharey="row")
+    for col, (x, xlabel) in enumerate(((ref["t_s"], "simulated time (s)"),
+                                       (ref["distance_m"], "distance travelled (m, referee)"))):
+        ax = axes[0][col]
+        ax.plot(x, 100.0 * np.asarray(ref["observed_fraction"]), color="tab:blue",
+                label="observed")
+        ax.plot(x, 100.0 * np.asarray(ref["correct_fraction"]), color="tab:green",
+                label="labelled correctly")
+        ax.plot(x, 100.0 * np.asarray(ref["voxel_accuracy"]), "--", color="tab:gray",
+                label="voxel accuracy (of the observed)")
+        ax.set_ylim(0.0, 100.0)
+        ax = axes[1][col]
+        ax.step(x, ref["objects_identified"], where="post", color="tab:purple", label="identified")
+        ax.plot(x, ref["objects_total"], ":", color="black", label="in the scene")
+        ax.set_xlabel(xlabel)
+        for a in axes[:, col]:
+            a.grid(True, alpha=0.3)
+    axes[0][0].set_ylabel("% of the observable\nground-truth surface voxels")
+    axes[1][0].set_ylabel("objects")
+    axes[0][1].legend(loc="lower right", fontsize="small")
+    axes[1][1].legend(loc="lower right", fontsize="small")
+    fig.suptitle("Run progress: the referee's score against the ground truth")
     save(fig, out_dir, "progress.png", written)
+
+
+def plot_progress(s, out_dir, written):
+    """progress.png: the referee's score when the log has it, else the planner's own figures."""
+    ref = s.get("referee") or {"t_s": []}
+    if ref["t_s"]:
+        plot_referee(ref, out_dir, written)
+        plot_planner(s, out_dir, written, "planner.png",
+                     "The planner's own figures (inputs of its decisions, not a score)")
+    else:
+        plot_planner(s, out_dir, written, "progress.png",
+                     "Run progress: no referee in the log, the planner's own figures")
 
 
 def plot_stages(s, out_dir, written):

@@ -33,6 +33,8 @@ const char* ChannelSuffix(Channel c) {
       return "OBJECTS";
     case Channel::kGrid:
       return "GRID";
+    case Channel::kReferee:
+      return "REFEREE";
   }
   return "UNKNOWN";
 }
@@ -65,6 +67,7 @@ double DefaultMaxRateHz(Channel c) {
     case Channel::kNbv:
       return 5.0;
     case Channel::kPath:
+    case Channel::kReferee:  // the referee scores at 1 Hz: every score passes
     case Channel::kHealth:
     case Channel::kFusion:
     case Channel::kOccupancy:

@@ -110,7 +110,7 @@ void PlannerLines(const TelemetryState& st, double now_s, const DashboardOptions
   const PlannerStatus& s = st.planner->value;
   std::string line =
       Label("planner") + p.bold(StrFormat("%-12s", s.state.c_str())) +
-      StrFormat("entropy %.1f nats  coverage %.1f %%  NBV %d reached / %d chosen",
+      StrFormat("remaining information %.1f nats  known volume %.1f %%  NBV %d reached / %d chosen",
                 s.total_entropy_nats, 100.0 * s.coverage_fraction, s.nbv_reached, s.nbv_targets);
   if (!s.reason.empty()) line += "  (" + s.reason + ")";
   lines->push_back(line + Age(p, now_s - st.planner->received_s, o.stale_after_s));
@@ -133,6 +133,20 @@ void PlannerLines(const TelemetryState& st, double now_s, const DashboardOptions
         StrFormat("path %.2f m, %d poses", st.path->value.length_m, st.path->value.total_poses);
   }
   if (!target.empty()) lines->push_back(Label("target") + target);
+}
+
+// The simulator's referee, when it scores: the run's progress against the ground truth.
+void RefereeLines(const TelemetryState& st, double now_s, const DashboardOptions& o,
+                  const Painter& p, std::vector<std::string>* lines) {
+  if (!st.referee) return;  // a real robot has no referee
+  const RefereeScore& r = st.referee->value;
+  lines->push_back(
+      Label("referee") +
+      p.bold(StrFormat("observed %.1f %%  labelled right %.1f %%", 100.0 * r.observed_fraction,
+                       100.0 * r.correct_fraction)) +
+      StrFormat("  (accuracy %.1f %% of the observed)  objects %d / %d  distance %.2f m",
+                100.0 * r.voxel_accuracy, r.objects_identified, r.objects_total, r.distance_m) +
+      Age(p, now_s - st.referee->received_s, o.stale_after_s));
 }
 
 std::string TopClasses(const std::vector<int>& voxels_per_class, int n) {
@@ -261,6 +275,7 @@ std::string RenderDashboard(const TelemetryState& state, double now_s,
                             state.channels.size()));
   PoseLines(state, now_s, options, p, &lines);
   PlannerLines(state, now_s, options, p, &lines);
+  RefereeLines(state, now_s, options, p, &lines);
   MapLines(state, now_s, options, p, &lines);
   HealthLines(state, now_s, options, p, &lines);
   ChannelLines(state, now_s, p, &lines);

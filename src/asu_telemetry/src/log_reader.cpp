@@ -43,6 +43,8 @@ void Keep(const Record& record, double log_s, RunLog* log) {
           log->last_grid = Logged<T>{log_s, r};
         } else if constexpr (std::is_same_v<T, Collision>) {
           log->collisions.push_back({log_s, r});
+        } else if constexpr (std::is_same_v<T, RefereeScore>) {
+          log->referee.push_back({log_s, r});
         }
       },
       record);

@@ -53,6 +53,10 @@ template <>
 struct LcmTypeOf<Grid2d> {
   using type = asu_lcm::grid_t;
 };
+template <>
+struct LcmTypeOf<RefereeScore> {
+  using type = asu_lcm::referee_score_t;
+};
 
 template <typename LcmType>
 std::vector<std::uint8_t> EncodeLcm(const LcmType& msg) {

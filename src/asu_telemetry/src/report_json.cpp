@@ -44,6 +44,33 @@ json PoseSeries(const std::vector<Logged<RobotPose>>& poses) {
   return j;
 }
 
+// Every score whose figures are all finite, so the curves share their x values.
+json RefereeSeries(const std::vector<Logged<RefereeScore>>& scores) {
+  json j = {{"t_s", json::array()},
+            {"distance_m", json::array()},
+            {"observed_fraction", json::array()},
+            {"correct_fraction", json::array()},
+            {"voxel_accuracy", json::array()},
+            {"objects_identified", json::array()},
+            {"objects_total", json::array()}};
+  for (const auto& s : scores) {
+    const RefereeScore& r = s.value;
+    if (!std::isfinite(r.stamp_s) || !std::isfinite(r.distance_m) ||
+        !std::isfinite(r.observed_fraction) || !std::isfinite(r.correct_fraction) ||
+        !std::isfinite(r.voxel_accuracy)) {
+      continue;
+    }
+    j["t_s"].push_back(r.stamp_s);
+    j["distance_m"].push_back(r.distance_m);
+    j["observed_fraction"].push_back(r.observed_fraction);
+    j["correct_fraction"].push_back(r.correct_fraction);
+    j["voxel_accuracy"].push_back(r.voxel_accuracy);
+    j["objects_identified"].push_back(r.objects_identified);
+    j["objects_total"].push_back(r.objects_total);
+  }
+  return j;
+}
+
 json ClassRgb(int class_id) {
   if (class_id < 0 || class_id >= kNumClasses) return json::array({128, 128, 128});
   const auto& rgb = ClassInfoOf(static_cast<ClassId>(class_id)).rgb;
@@ -54,6 +81,10 @@ json ClassRgb(int class_id) {
 
 json FiguresJson(const RunFigures& f) {
   json j;
+  // 2: the referee's score ("referee", "progress_source") and the planner's figures under names
+  // that say what they are; the version 1 keys final_coverage_fraction and final_entropy_nats
+  // are kept with the same values for older readers.
+  j["report_version"] = kReportJsonVersion;
   j["events"] = f.events;
   j["undecodable"] = f.undecodable;
   j["log_duration_s"] = f.log_duration_s;
@@ -64,11 +95,31 @@ json FiguresJson(const RunFigures& f) {
   j["distance_m"] = f.distance_m;
   j["ground_truth_distance_m"] = f.ground_truth_distance_m;
   j["pose_jumps_skipped"] = f.pose_jumps_skipped;
+  j["progress_source"] = f.has_referee ? "referee" : (f.has_planner ? "planner" : "none");
+  j["referee"] = {{"present", f.has_referee}, {"samples", f.referee_samples}};
+  if (f.has_referee) {
+    const RefereeScore& r = f.referee;
+    j["referee"]["final"] = {{"observed_fraction", r.observed_fraction},
+                             {"correct_fraction", r.correct_fraction},
+                             {"voxel_accuracy", r.voxel_accuracy},
+                             {"objects_identified", r.objects_identified},
+                             {"objects_total", r.objects_total},
+                             {"gt_voxels", r.gt_voxels},
+                             {"observed_voxels", r.observed_voxels},
+                             {"correct_voxels", r.correct_voxels},
+                             {"labelled_voxels", r.labelled_voxels},
+                             {"distance_m", r.distance_m},
+                             {"time_s", r.time_s},
+                             {"stamp_s", r.stamp_s},
+                             {"collisions", r.collisions}};
+  }
   j["planner"] = {{"present", f.has_planner},
                   {"final_state", f.final_state},
                   {"final_reason", f.final_reason},
-                  {"final_coverage_fraction", f.final_coverage},
-                  {"final_entropy_nats", f.final_entropy_nats},
+                  {"final_known_volume_fraction", f.final_known_volume_fraction},
+                  {"final_remaining_information_nats", f.final_remaining_information_nats},
+                  {"final_coverage_fraction", f.final_known_volume_fraction},  // version 1 name
+                  {"final_entropy_nats", f.final_remaining_information_nats},  // version 1 name
                   {"nbv_targets", f.nbv_targets},
                   {"nbv_reached", f.nbv_reached},
                   {"nbvs_logged", f.nbvs_logged},
@@ -127,15 +178,15 @@ json SeriesJson(const RunLog& log) {
   j["ground_truth"] = PoseSeries(log.ground_truth);
   j["odom"] = PoseSeries(log.odoms);
 
-  json planner = {{"t_s", json::array()}, {"coverage_fraction", json::array()}};
+  json known = {{"t_s", json::array()}, {"fraction", json::array()}};
   json entropy = {{"t_s", json::array()}, {"nats", json::array()}};
   for (const auto& p : log.planner) {
-    AppendPoint(&planner["t_s"], &planner["coverage_fraction"], p.value.stamp_s,
-                p.value.coverage_fraction);
+    AppendPoint(&known["t_s"], &known["fraction"], p.value.stamp_s, p.value.coverage_fraction);
     AppendPoint(&entropy["t_s"], &entropy["nats"], p.value.stamp_s, p.value.total_entropy_nats);
   }
-  j["coverage"] = planner;
+  j["known_volume"] = known;
   j["planner_entropy"] = entropy;
+  j["referee"] = RefereeSeries(log.referee);
   json occ = {{"t_s", json::array()}, {"nats", json::array()}};
   for (const auto& o : log.occupancy) {
     AppendPoint(&occ["t_s"], &occ["nats"], o.value.stamp_s, o.value.total_entropy_nats);

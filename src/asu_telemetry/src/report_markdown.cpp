@@ -35,11 +35,28 @@ void SummarySection(const RunFigures& f, std::ostringstream& md) {
     md << StrFormat("| pose jumps skipped (> %.1f m) | %d |\n", kMaxPoseStepM,
                     f.pose_jumps_skipped);
   }
+  if (f.has_referee) {
+    const RefereeScore& r = f.referee;
+    md << StrFormat(
+        "| observed (referee) | %.1f %% of the %lld observable ground-truth surface voxels |\n",
+        100.0 * r.observed_fraction, static_cast<long long>(r.gt_voxels));
+    md << StrFormat("| labelled correctly (referee) | %.1f %% of them |\n",
+                    100.0 * r.correct_fraction);
+    md << StrFormat("| voxel accuracy (referee) | %.1f %% of the observed voxels |\n",
+                    100.0 * r.voxel_accuracy);
+    md << StrFormat("| objects identified (referee) | %d of %d |\n", r.objects_identified,
+                    r.objects_total);
+    md << StrFormat("| distance, referee | %.2f m |\n", r.distance_m);
+  } else {
+    md << "| referee | no ASU_REFEREE messages in the log: no score against the ground truth |\n";
+  }
   if (f.has_planner) {
     md << "| planner end state | " << f.final_state
        << (f.final_reason.empty() ? "" : ": " + f.final_reason) << " |\n";
-    md << StrFormat("| coverage at the end | %.1f %% |\n", 100.0 * f.final_coverage);
-    md << StrFormat("| remaining information | %.1f nats |\n", f.final_entropy_nats);
+    md << StrFormat("| known volume (planner) | %.1f %% of the planner's bounding box |\n",
+                    100.0 * f.final_known_volume_fraction);
+    md << StrFormat("| remaining information (planner) | %.1f nats |\n",
+                    f.final_remaining_information_nats);
     md << StrFormat("| next best views | %d reached of %d chosen (%d distinct on ASU_NBV) |\n",
                     f.nbv_reached, f.nbv_targets, f.nbvs_logged);
   } else {
@@ -72,6 +89,32 @@ void SummarySection(const RunFigures& f, std::ostringstream& md) {
                     static_cast<unsigned long long>(f.undecodable));
   }
   md << "\n";
+}
+
+// What the progress figures are, so that no one reads the planner's own estimates as the score.
+void Definitions(const RunFigures& f, std::ostringstream& md) {
+  md << "## What the progress figures are\n\n";
+  if (f.has_referee) {
+    md << StrFormat(
+        "The run's progress is the referee's (ASU_REFEREE, %d scores from asu_sim_referee): the "
+        "semantic map judged against the simulator's ground truth. *Observed*: the observable "
+        "ground-truth surface voxels with a labelled surface voxel at or next to them. *Labelled "
+        "correctly*: of all of them, those labelled with their true class. *Voxel accuracy*: "
+        "correct over observed (the segmentation's accuracy). *Objects identified*: "
+        "ground-truth instances with at least half of their voxels labelled correctly.\n\n",
+        f.referee_samples);
+  } else {
+    md << "No ASU_REFEREE in the log (no simulator referee, e.g. a real robot): there is no score "
+          "against the ground truth, and the planner's figures below are its own estimates, not "
+          "the run's progress.\n\n";
+  }
+  md << "The planner's own figures (ASU_PLANNER) are inputs of its decisions, not a score. *Known "
+        "volume*: the voxels its map knows (free or occupied) over the volume of the mapped "
+        "floor's bounding box between its height limits; free space counts, and the box holds "
+        "volume no camera can see, so it is not the share of the scene that was seen. "
+        "*Remaining information*: the entropy it still expects to remove (occupancy and "
+        "semantic entropy of the known voxels, weighted, plus a frontier term, nats); it rises "
+        "while the map grows (new voxels arrive uncertain) and falls as views settle them.\n\n";
 }
 
 void Classes(const RunFigures& f, std::ostringstream& md) {
@@ -187,6 +230,7 @@ std::string ReportMarkdown(const RunFigures& f, const ReportInputs& in) {
   if (!in.bag_path.empty()) md << ", rosbag: `" << in.bag_path << "`";
   md << ". Written by `asu_report`; the figures are also in `report.json`.\n\n";
   SummarySection(f, md);
+  Definitions(f, md);
   Classes(f, md);
   Stages(f, md);
   Health(f, md);

@@ -133,6 +133,7 @@ RunFigures AnalyzeRun(const RunLog& log) {
   for (const auto& p : log.planner) SimRange(p.value.stamp_s, &lo, &hi);
   for (const auto& p : log.fusion) SimRange(p.value.stamp_s, &lo, &hi);
   for (const auto& p : log.occupancy) SimRange(p.value.stamp_s, &lo, &hi);
+  for (const auto& p : log.referee) SimRange(p.value.stamp_s, &lo, &hi);
   if (lo <= hi) {
     f.sim_start_s = lo;
     f.sim_end_s = hi;
@@ -161,10 +162,15 @@ RunFigures AnalyzeRun(const RunLog& log) {
     f.has_planner = true;
     f.final_state = p.state;
     f.final_reason = p.reason;
-    f.final_coverage = p.coverage_fraction;
-    f.final_entropy_nats = p.total_entropy_nats;
+    f.final_known_volume_fraction = p.coverage_fraction;
+    f.final_remaining_information_nats = p.total_entropy_nats;
     f.nbv_targets = p.nbv_targets;
     f.nbv_reached = p.nbv_reached;
+  }
+  if (!log.referee.empty()) {
+    f.has_referee = true;
+    f.referee_samples = static_cast<int>(log.referee.size());
+    f.referee = log.referee.back().value;
   }
   std::set<std::tuple<double, double, double>> targets;
   for (const auto& n : log.nbvs) targets.insert({n.value.x_m, n.value.y_m, n.value.yaw_rad});

@@ -274,6 +274,31 @@ void ObjectsAndGrid(const Emitter& e) {
   }
 }
 
+// The referee at 1 Hz: of 4000 observable voxels 75 i are observed and 60 i labelled correctly
+// (accuracy 0.8), one object of 5 identified every 10 s, the distance of the square driven.
+void Referee(const Emitter& e) {
+  if (!e.config.referee) return;
+  for (std::int64_t tick : Ticks(e.config, 1.0)) {
+    const double t = Seconds(tick);
+    const auto i = static_cast<std::int64_t>(std::llround(std::min(t, kSquarePeriodS)));
+    RefereeScore r;
+    r.stamp_s = kSimStartS + t;
+    r.gt_voxels = 4000;
+    r.observed_voxels = 75 * i;
+    r.correct_voxels = 60 * i;
+    r.observed_fraction = static_cast<double>(r.observed_voxels) / r.gt_voxels;
+    r.correct_fraction = static_cast<double>(r.correct_voxels) / r.gt_voxels;
+    r.voxel_accuracy = i > 0 ? static_cast<double>(r.correct_voxels) / r.observed_voxels : 0.0;
+    r.labelled_voxels = 80 * i;
+    r.objects_total = 5;
+    r.objects_identified = static_cast<int>(i / 10);
+    r.distance_m = kSpeedMps * static_cast<double>(i);
+    r.time_s = t;
+    r.collisions = t >= 25.0 ? 1 : 0;
+    e.emit(Channel::kReferee, tick, r);
+  }
+}
+
 }  // namespace
 
 std::vector<SyntheticEvent> MakeSyntheticRun(const SyntheticRunConfig& config) {
@@ -284,6 +309,7 @@ std::vector<SyntheticEvent> MakeSyntheticRun(const SyntheticRunConfig& config) {
   HealthReports(e);
   MapStatus(e);
   ObjectsAndGrid(e);
+  Referee(e);
   std::stable_sort(
       events.begin(), events.end(),
       [](const SyntheticEvent& a, const SyntheticEvent& b) { return a.utime < b.utime; });

@@ -62,6 +62,8 @@ void TelemetryState::keep(const Record& record, double now_s) {
           grid = Latest<T>{r, now_s};
         } else if constexpr (std::is_same_v<T, Collision>) {
           collision = Latest<T>{r, now_s};
+        } else if constexpr (std::is_same_v<T, RefereeScore>) {
+          referee = Latest<T>{r, now_s};
         }
       },
       record);

@@ -28,8 +28,10 @@ TelemetryState StateFromFixture(double* end_s) {
 TEST(TelemetryState, KeepsTheLatestOfEachKindAndChannelRates) {
   double end_s = 0.0;
   const TelemetryState s = StateFromFixture(&end_s);
-  EXPECT_EQ(s.messages, 606u);
-  ASSERT_TRUE(s.pose && s.odom && s.ground_truth && s.planner && s.grid && s.collision);
+  EXPECT_EQ(s.messages, 647u);
+  ASSERT_TRUE(s.pose && s.odom && s.ground_truth && s.planner && s.grid && s.collision &&
+              s.referee);
+  EXPECT_DOUBLE_EQ(s.referee->value.observed_fraction, 0.75);
   EXPECT_EQ(s.planner->value.state, "done");
   EXPECT_EQ(s.health.size(), 3u);
   EXPECT_NEAR(s.channels.at("ASU_POSE").rateHz(end_s), 5.0, 0.21);
@@ -54,8 +56,8 @@ TEST(Dashboard, SemanticLineShowsTheChangeGate) {
   const std::string text = RenderDashboard(s, 1.5, DashboardOptions());
   EXPECT_NE(text.find("1000 labelled voxels"), std::string::npos) << text;
   EXPECT_NE(text.find("700 changes gated"), std::string::npos) << "the run's total, not the last "
-                                                                   "update's 25\n"
-                                                                << text;
+                                                                  "update's 25\n"
+                                                               << text;
 }
 
 TEST(Dashboard, ShowsPosePlannerMapAndHealth) {
@@ -65,12 +67,20 @@ TEST(Dashboard, ShowsPosePlannerMapAndHealth) {
   o.url = "file://fixture";
   o.width = 0;
   const std::string text = RenderDashboard(s, end_s + 0.5, o);
-  EXPECT_NE(text.find("ASU monitor  file://fixture  606 messages on 13 channels"),
+  EXPECT_NE(text.find("ASU monitor  file://fixture  647 messages on 14 channels"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("x    1.00 m  y    1.00 m"), std::string::npos) << text;
   EXPECT_NE(text.find("done"), std::string::npos);
-  EXPECT_NE(text.find("coverage 90.0 %  NBV 5 reached / 6 chosen"), std::string::npos) << text;
+  EXPECT_NE(text.find("remaining information 140.0 nats  known volume 90.0 %  NBV 5 reached / 6 "
+                      "chosen"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("coverage"), std::string::npos) << "the planner's figure is known volume";
+  EXPECT_NE(text.find("referee   observed 75.0 %  labelled right 60.0 %  (accuracy 80.0 % of the "
+                      "observed)  objects 4 / 5  distance 8.00 m"),
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("vsf 10.0 ms"), std::string::npos) << text;
   EXPECT_NE(text.find("2000 / 100000 blocks"), std::string::npos) << text;
   EXPECT_NE(text.find("top: wall 40% floor 30%"), std::string::npos) << text;
@@ -108,6 +118,7 @@ TEST(Dashboard, EmptyStateSaysWhatIsMissing) {
   const std::string text = RenderDashboard(TelemetryState(), 0.0, DashboardOptions());
   EXPECT_NE(text.find("no data (ASU_PLANNER: is the planner running?)"), std::string::npos) << text;
   EXPECT_NE(text.find("none received"), std::string::npos);
+  EXPECT_EQ(text.find("referee"), std::string::npos) << "no referee line without a referee";
 }
 
 TEST(MonitorTool, OnceReadsTheFixtureThroughLcm) {

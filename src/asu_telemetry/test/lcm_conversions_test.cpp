@@ -52,6 +52,37 @@ TEST(LcmConversions, PlannerStatusKeepsStageOrderAndNames) {
   EXPECT_EQ(q.nbv_reached, 5);
 }
 
+TEST(LcmConversions, RefereeScoreRoundTripsAndUnnestedCountsAreRefused) {
+  const RefereeScore r = test::Referee();
+  const RefereeScore q = RoundTrip(r);
+  EXPECT_DOUBLE_EQ(q.stamp_s, r.stamp_s);
+  EXPECT_EQ(q.gt_voxels, 9000);
+  EXPECT_EQ(q.observed_voxels, 8307);
+  EXPECT_EQ(q.correct_voxels, 7001);
+  EXPECT_DOUBLE_EQ(q.observed_fraction, r.observed_fraction);
+  EXPECT_DOUBLE_EQ(q.correct_fraction, r.correct_fraction);
+  EXPECT_DOUBLE_EQ(q.voxel_accuracy, r.voxel_accuracy);
+  EXPECT_EQ(q.labelled_voxels, 12345);
+  EXPECT_EQ(q.objects_total, 9);
+  EXPECT_EQ(q.objects_identified, 5);
+  EXPECT_DOUBLE_EQ(q.distance_m, 12.25);
+  EXPECT_DOUBLE_EQ(q.time_s, 301.5);
+  EXPECT_EQ(q.collisions, 2);
+  EXPECT_STREQ(LcmTypeName(Record(r)), "referee_score_t");
+
+  asu_lcm::referee_score_t msg;
+  ToLcm(r, 1, &msg);
+  RefereeScore out;
+  msg.observed_voxels = 9001;  // more observed than there are
+  EXPECT_FALSE(FromLcm(msg, &out).ok());
+  ToLcm(r, 1, &msg);
+  msg.objects_identified = 10;
+  EXPECT_FALSE(FromLcm(msg, &out).ok());
+  ToLcm(r, 1, &msg);
+  msg.collisions = -1;
+  EXPECT_FALSE(FromLcm(msg, &out).ok());
+}
+
 TEST(LcmConversions, HealthKeepsEverySortedValue) {
   const NodeHealth h = test::Health();
   const NodeHealth q = RoundTrip(h);

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "asu_telemetry/synthetic_run.h"
 #include "test_paths.h"
 
 namespace asu::telemetry {
@@ -32,7 +33,27 @@ TEST(ReportTool, FixtureGivesTheExpectedFiguresAndPlots) {
   EXPECT_NE(md.find("| simulated time | 40.0 s"), std::string::npos);
   EXPECT_NE(md.find("| planner end state | done: remaining information 140.0 nats"),
             std::string::npos);
-  EXPECT_NE(md.find("| coverage at the end | 90.0 % |"), std::string::npos);
+  // The referee's score is the progress; the planner's figures are named for what they are.
+  EXPECT_NE(md.find("| observed (referee) | 75.0 % of the 4000 observable ground-truth surface "
+                    "voxels |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| labelled correctly (referee) | 60.0 % of them |"), std::string::npos);
+  EXPECT_NE(md.find("| voxel accuracy (referee) | 80.0 % of the observed voxels |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| objects identified (referee) | 4 of 5 |"), std::string::npos);
+  EXPECT_NE(md.find("| distance, referee | 8.00 m |"), std::string::npos);
+  EXPECT_NE(md.find("| known volume (planner) | 90.0 % of the planner's bounding box |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| remaining information (planner) | 140.0 nats |"), std::string::npos);
+  EXPECT_EQ(md.find("coverage"), std::string::npos) << "no figure is called coverage";
+  EXPECT_NE(md.find("## What the progress figures are"), std::string::npos);
+  EXPECT_NE(md.find("The run's progress is the referee's (ASU_REFEREE, 41 scores"),
+            std::string::npos);
+  EXPECT_NE(md.find("*Known volume*"), std::string::npos);
+  EXPECT_NE(md.find("*Remaining information*"), std::string::npos);
+  EXPECT_NE(md.find("| ASU_REFEREE | referee_score_t | 41 | 1.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| next best views | 5 reached of 6 chosen"), std::string::npos);
   EXPECT_NE(md.find("| vsf | 41 | 14.00 | 19.00 | 19.00 |"), std::string::npos);
   EXPECT_NE(md.find("| ASU_POSE | pose_t | 192 | 4.78 | 2.00 | 20.0 | 1 |"), std::string::npos);
@@ -40,7 +61,8 @@ TEST(ReportTool, FixtureGivesTheExpectedFiguresAndPlots) {
                     "bad_encoding 1 |"),
             std::string::npos);
   EXPECT_NE(md.find("| wall | 1280 | 40.0 % |"), std::string::npos);
-  for (const char* png : {"progress.png", "stage_times.png", "rates.png", "map.png"}) {
+  for (const char* png :
+       {"progress.png", "planner.png", "stage_times.png", "rates.png", "map.png"}) {
     ExpectPng(out / png);
     EXPECT_NE(md.find(std::string("](") + png + ")"), std::string::npos) << png;
   }
@@ -53,6 +75,60 @@ TEST(ReportTool, FixtureGivesTheExpectedFiguresAndPlots) {
   EXPECT_EQ(j["channels"]["ASU_POSE"]["messages"], 192);
   EXPECT_EQ(j["health"]["asu_sim: simulator"]["rejected"]["non_finite_cmd_vel"], 2);
   EXPECT_EQ(j["map"]["labelled_voxels_per_class"]["wall"], 1280);
+  EXPECT_EQ(j["report_version"], 2);
+  EXPECT_EQ(j["progress_source"], "referee");
+  EXPECT_EQ(j["referee"]["present"], true);
+  EXPECT_EQ(j["referee"]["samples"], 41);
+  EXPECT_DOUBLE_EQ(j["referee"]["final"]["observed_fraction"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(j["referee"]["final"]["correct_fraction"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(j["referee"]["final"]["voxel_accuracy"].get<double>(), 0.8);
+  EXPECT_EQ(j["referee"]["final"]["objects_identified"], 4);
+  EXPECT_EQ(j["referee"]["final"]["objects_total"], 5);
+  EXPECT_NEAR(j["referee"]["final"]["distance_m"].get<double>(), 8.0, 1e-9);
+  EXPECT_DOUBLE_EQ(j["planner"]["final_known_volume_fraction"].get<double>(), 0.9);
+  EXPECT_DOUBLE_EQ(j["planner"]["final_remaining_information_nats"].get<double>(), 140.0);
+  // The version 1 names stay, with the same values, for older readers.
+  EXPECT_DOUBLE_EQ(j["planner"]["final_coverage_fraction"].get<double>(), 0.9);
+  EXPECT_DOUBLE_EQ(j["planner"]["final_entropy_nats"].get<double>(), 140.0);
+
+  // series.json hands the referee's curves to the plotter, against time and distance.
+  const nlohmann::json series = nlohmann::json::parse(test::ReadFile(out / "series.json"));
+  ASSERT_EQ(series["referee"]["t_s"].size(), 41u);
+  EXPECT_EQ(series["referee"]["distance_m"].size(), 41u);
+  EXPECT_DOUBLE_EQ(series["referee"]["observed_fraction"].back().get<double>(), 0.75);
+  EXPECT_EQ(series["known_volume"]["fraction"].size(), 41u);
+  if (!HasFailure()) fs::remove_all(out);
+}
+
+TEST(ReportTool, WithoutRefereeThePlannerFiguresAreNamedAndNoScoreIsClaimed) {
+  const fs::path out = test::TempDir("report_no_referee");
+  const std::string log = (out / "run.lcmlog").string();
+  SyntheticRunConfig config;
+  config.referee = false;
+  ASSERT_TRUE(WriteSyntheticRun(config, log).ok());
+  const test::CommandResult r = test::RunCommand(Report(log + " --out " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = test::ReadFile(out / "report.md");
+  EXPECT_NE(md.find("| referee | no ASU_REFEREE messages in the log: no score against the ground "
+                    "truth |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("No ASU_REFEREE in the log"), std::string::npos);
+  EXPECT_EQ(md.find("(referee)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| known volume (planner) | 90.0 % of the planner's bounding box |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| remaining information (planner) | 140.0 nats |"), std::string::npos);
+  EXPECT_EQ(md.find("coverage"), std::string::npos);
+  ExpectPng(out / "progress.png");
+  EXPECT_FALSE(fs::exists(out / "planner.png")) << "progress.png holds the planner's figures";
+  const nlohmann::json j = nlohmann::json::parse(test::ReadFile(out / "report.json"));
+  EXPECT_EQ(j["progress_source"], "planner");
+  EXPECT_EQ(j["referee"]["present"], false);
+  EXPECT_EQ(j["referee"]["samples"], 0);
+  EXPECT_FALSE(j["referee"].contains("final"));
+  EXPECT_DOUBLE_EQ(j["planner"]["final_known_volume_fraction"].get<double>(), 0.9);
+  const nlohmann::json series = nlohmann::json::parse(test::ReadFile(out / "series.json"));
+  EXPECT_TRUE(series["referee"]["t_s"].empty());
   if (!HasFailure()) fs::remove_all(out);
 }
 

@@ -86,7 +86,7 @@ TEST(SyntheticRun, IsDeterministic) {
 }
 
 TEST_F(FixtureTest, MessageCountsPerChannel) {
-  EXPECT_EQ(log_->events, 606u);
+  EXPECT_EQ(log_->events, 647u);
   EXPECT_EQ(log_->undecodable, 0u);
   EXPECT_EQ(log_->poses.size(), 192u);  // 201 ticks at 5 Hz minus 9 inside the 2 s hole
   EXPECT_EQ(log_->ground_truth.size(), 81u);
@@ -96,6 +96,7 @@ TEST_F(FixtureTest, MessageCountsPerChannel) {
   EXPECT_EQ(log_->nbvs.size(), 6u);
   EXPECT_EQ(log_->path_lengths.size(), 6u);
   EXPECT_EQ(log_->semantic.size(), 39u);
+  EXPECT_EQ(log_->referee.size(), 41u);
   ASSERT_TRUE(log_->last_grid.has_value());
   EXPECT_EQ(log_->last_grid->value.cells.size(), 10000u);
 }
@@ -116,13 +117,50 @@ TEST_F(FixtureTest, PlannerEndStateAndCounters) {
   ASSERT_TRUE(f.has_planner);
   EXPECT_EQ(f.final_state, "done");
   EXPECT_NE(f.final_reason.find("below the threshold"), std::string::npos);
-  EXPECT_DOUBLE_EQ(f.final_coverage, 0.9);
-  EXPECT_DOUBLE_EQ(f.final_entropy_nats, 140.0);
+  EXPECT_DOUBLE_EQ(f.final_known_volume_fraction, 0.9);
+  EXPECT_DOUBLE_EQ(f.final_remaining_information_nats, 140.0);
   EXPECT_EQ(f.nbv_targets, 6);
   EXPECT_EQ(f.nbv_reached, 5);
   EXPECT_EQ(f.nbvs_logged, 6);
   EXPECT_NEAR(f.last_path_length_m, std::hypot(2.0, 2.0), 1e-9);
   EXPECT_EQ(f.collisions, 1);
+}
+
+TEST_F(FixtureTest, RefereeScoreAtTheEnd) {
+  const RunFigures& f = *figures_;
+  ASSERT_TRUE(f.has_referee);
+  EXPECT_EQ(f.referee_samples, 41);
+  EXPECT_DOUBLE_EQ(f.referee.stamp_s, 140.0);
+  EXPECT_EQ(f.referee.gt_voxels, 4000);
+  EXPECT_EQ(f.referee.observed_voxels, 3000);
+  EXPECT_DOUBLE_EQ(f.referee.observed_fraction, 0.75);
+  EXPECT_DOUBLE_EQ(f.referee.correct_fraction, 0.6);
+  EXPECT_DOUBLE_EQ(f.referee.voxel_accuracy, 0.8);
+  EXPECT_EQ(f.referee.objects_identified, 4);
+  EXPECT_EQ(f.referee.objects_total, 5);
+  EXPECT_NEAR(f.referee.distance_m, 8.0, 1e-9);
+  EXPECT_EQ(f.referee.collisions, 1);
+  // The planner's own figure stays what it is, apart from the referee's.
+  EXPECT_DOUBLE_EQ(f.final_known_volume_fraction, 0.9);
+}
+
+TEST(SyntheticRun, WithoutRefereeHasNoScore) {
+  const auto dir = test::TempDir("no_referee");
+  const std::string path = (dir / "run.lcmlog").string();
+  SyntheticRunConfig config;
+  config.referee = false;
+  ASSERT_TRUE(WriteSyntheticRun(config, path).ok());
+  RunLog log;
+  ASSERT_TRUE(ReadLcmLog(path, &log).ok());
+  EXPECT_EQ(log.events, 606u);
+  EXPECT_EQ(log.channels.count("ASU_REFEREE"), 0u);
+  const RunFigures f = AnalyzeRun(log);
+  EXPECT_FALSE(f.has_referee);
+  EXPECT_EQ(f.referee_samples, 0);
+  EXPECT_TRUE(f.has_planner);
+  EXPECT_DOUBLE_EQ(f.final_known_volume_fraction, 0.9);
+  EXPECT_DOUBLE_EQ(f.sim_duration_s, 40.0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(FixtureTest, TimePerStage) {
@@ -169,7 +207,11 @@ TEST_F(FixtureTest, ChannelRatesAndGaps) {
   const ChannelFigures* grid = FindChannel(*figures_, "ASU_GRID");
   ASSERT_NE(grid, nullptr);
   EXPECT_NEAR(grid->rate_hz, 0.1, 1e-9);
-  EXPECT_EQ(figures_->channels.size(), 13u);
+  EXPECT_EQ(figures_->channels.size(), 14u);
+  const ChannelFigures* referee = FindChannel(*figures_, "ASU_REFEREE");
+  ASSERT_NE(referee, nullptr);
+  EXPECT_EQ(referee->type, "referee_score_t");
+  EXPECT_NEAR(referee->rate_hz, 1.0, 1e-9);
 }
 
 TEST_F(FixtureTest, NodeHealthOverTheRun) {

@@ -157,6 +157,24 @@ inline Collision CollisionRecord() {
   return c;
 }
 
+inline RefereeScore Referee() {
+  RefereeScore r;
+  r.stamp_s = 18.0;
+  r.gt_voxels = 9000;
+  r.observed_voxels = 8307;
+  r.correct_voxels = 7001;
+  r.observed_fraction = 8307.0 / 9000.0;
+  r.correct_fraction = 7001.0 / 9000.0;
+  r.voxel_accuracy = 7001.0 / 8307.0;
+  r.labelled_voxels = 12345;
+  r.objects_total = 9;
+  r.objects_identified = 5;
+  r.distance_m = 12.25;
+  r.time_s = 301.5;
+  r.collisions = 2;
+  return r;
+}
+
 // A room: occupied border, free inside, an unknown strip on the right.
 inline Grid2d Grid(int width, int height) {
   Grid2d g;

@@ -1,5 +1,5 @@
-// asu_synthetic_run --out FILE [--duration S]: writes the deterministic synthetic run of
-// synthetic_run.h as an LCM log (the test fixture is made with the defaults: 40 s).
+// asu_synthetic_run --out FILE [--duration S] [--no-referee]: writes the deterministic synthetic
+// run of synthetic_run.h as an LCM log (the test fixture is made with the defaults: 40 s).
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -8,8 +8,9 @@
 
 namespace {
 constexpr char kUsage[] =
-    "usage: asu_synthetic_run --out FILE.lcmlog [--duration S]\n"
-    "Writes the deterministic synthetic run (synthetic_run.h) as an LCM log; default 40 s.\n";
+    "usage: asu_synthetic_run --out FILE.lcmlog [--duration S] [--no-referee]\n"
+    "Writes the deterministic synthetic run (synthetic_run.h) as an LCM log; default 40 s.\n"
+    "--no-referee leaves out ASU_REFEREE (a run without the simulator's referee).\n";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
       out = argv[++i];
     } else if (a == "--duration" && i + 1 < argc) {
       config.duration_s = std::atof(argv[++i]);
+    } else if (a == "--no-referee") {
+      config.referee = false;
     } else if (a == "-h" || a == "--help") {
       std::fputs(kUsage, stdout);
       return 0;

@@ -23,14 +23,15 @@ enum class Channel {
   kSemantic,     // semantic/status
   kObjects,      // semantic/objects
   kGrid,         // obstacle_map
+  kReferee,      // referee/score (simulation only)
 };
-constexpr int kNumChannels = 13;
+constexpr int kNumChannels = 14;
 
 constexpr std::array<Channel, kNumChannels> kAllChannels = {
     Channel::kPose,    Channel::kOdom,      Channel::kGroundTruth, Channel::kCollision,
     Channel::kPlanner, Channel::kNbv,       Channel::kPath,        Channel::kHealth,
     Channel::kFusion,  Channel::kOccupancy, Channel::kSemantic,    Channel::kObjects,
-    Channel::kGrid};
+    Channel::kGrid,    Channel::kReferee};
 
 // "POSE", "GROUND_TRUTH", ...: appended to the prefix to name the LCM channel.
 const char* ChannelSuffix(Channel c);

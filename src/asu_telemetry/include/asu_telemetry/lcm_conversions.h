@@ -17,6 +17,7 @@
 #include "asu_lcm/path_t.hpp"
 #include "asu_lcm/planner_status_t.hpp"
 #include "asu_lcm/pose_t.hpp"
+#include "asu_lcm/referee_score_t.hpp"
 #include "asu_lcm/semantic_status_t.hpp"
 #include "asu_telemetry/telemetry_types.h"
 
@@ -35,6 +36,7 @@ void ToLcm(const SemanticStats& in, std::int64_t utime, asu_lcm::semantic_status
 void ToLcm(const ObjectList& in, std::int64_t utime, asu_lcm::objects_t* out);
 // cells must hold width * height values.
 void ToLcm(const Grid2d& in, std::int64_t utime, asu_lcm::grid_t* out);
+void ToLcm(const RefereeScore& in, std::int64_t utime, asu_lcm::referee_score_t* out);
 
 Status FromLcm(const asu_lcm::pose_t& in, RobotPose* out);
 Status FromLcm(const asu_lcm::collision_t& in, Collision* out);
@@ -47,5 +49,7 @@ Status FromLcm(const asu_lcm::occupancy_status_t& in, OccupancyStats* out);
 Status FromLcm(const asu_lcm::semantic_status_t& in, SemanticStats* out);
 Status FromLcm(const asu_lcm::objects_t& in, ObjectList* out);
 Status FromLcm(const asu_lcm::grid_t& in, Grid2d* out);
+// Refuses negative counts and more observed than ground-truth or correct than observed voxels.
+Status FromLcm(const asu_lcm::referee_score_t& in, RefereeScore* out);
 
 }  // namespace asu::telemetry

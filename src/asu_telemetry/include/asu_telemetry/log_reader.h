@@ -50,6 +50,7 @@ struct RunLog {
   std::optional<Logged<ObjectList>> last_objects;
   std::optional<Logged<Grid2d>> last_grid;
   std::vector<Logged<Collision>> collisions;
+  std::vector<Logged<RefereeScore>> referee;  // empty unless the simulator's referee ran
   std::map<std::string, ChannelLog> channels;
 };
 

@@ -13,8 +13,9 @@
 
 namespace asu::telemetry {
 
-using Record = std::variant<RobotPose, Collision, PlannerStatus, NbvTarget, PlanSummary, NodeHealth,
-                            FusionStats, OccupancyStats, SemanticStats, ObjectList, Grid2d>;
+using Record =
+    std::variant<RobotPose, Collision, PlannerStatus, NbvTarget, PlanSummary, NodeHealth,
+                 FusionStats, OccupancyStats, SemanticStats, ObjectList, Grid2d, RefereeScore>;
 
 struct DecodedMessage {
   std::int64_t utime = 0;  // the sender's wall time (microseconds since the epoch)

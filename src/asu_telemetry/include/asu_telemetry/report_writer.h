@@ -12,6 +12,9 @@
 
 namespace asu::telemetry {
 
+// report.json's "report_version"; README.md says what changed between versions.
+inline constexpr int kReportJsonVersion = 2;
+
 struct ReportInputs {
   std::string log_path;
   std::string bag_path;            // empty: no rosbag given

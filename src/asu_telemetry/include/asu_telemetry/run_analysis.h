@@ -1,5 +1,6 @@
-// The figures of a run, computed from its LCM log: time, distance, the planner's end state,
-// coverage and entropy, time per stage (median, p95, max), node health over the run, and each
+// The figures of a run, computed from its LCM log: time, distance, the referee's score against the
+// ground truth (simulation only), the planner's end state and its own figures (known volume,
+// remaining information), time per stage (median, p95, max), node health over the run, and each
 // channel's message rate and gaps. Times: "sim" is the ROS stamp carried in the messages
 // (simulated time under /use_sim_time), "log" the logger's receive clock.
 #pragma once
@@ -46,9 +47,18 @@ struct RunFigures {
   double ground_truth_distance_m = -1.0;  // -1: no ground truth in the log
   int pose_jumps_skipped = 0;             // steps longer than kMaxPoseStepM (a reset, a teleport)
 
+  // The simulator's referee (ASU_REFEREE), the run's progress against the ground truth: the last
+  // score of the log. Absent on a real robot.
+  bool has_referee = false;
+  int referee_samples = 0;
+  RefereeScore referee;
+
   bool has_planner = false;
   std::string final_state, final_reason;
-  double final_coverage = 0.0, final_entropy_nats = 0.0;
+  // The planner's own figures, not a score: known voxels over the volume of its map's bounding
+  // box (PlannerStatus.coverage_fraction), and the information it still expects to gain (entropy
+  // of the known voxels plus a frontier term), which grows while the map grows.
+  double final_known_volume_fraction = 0.0, final_remaining_information_nats = 0.0;
   int nbv_targets = 0, nbv_reached = 0;
   int nbvs_logged = 0;  // distinct NBV targets on ASU_NBV
   double last_path_length_m = 0.0;

@@ -46,6 +46,7 @@ class TelemetryState {
   std::optional<Latest<ObjectList>> objects;
   std::optional<Latest<Grid2d>> grid;
   std::optional<Latest<Collision>> collision;
+  std::optional<Latest<RefereeScore>> referee;       // simulation only
   std::map<std::string, Latest<NodeHealth>> health;  // by status name
   std::map<std::string, ChannelActivity> channels;
   std::uint64_t messages = 0, undecodable = 0;

@@ -142,6 +142,23 @@ struct ObjectList {
   std::vector<SceneObject> objects;
 };
 
+// The simulator's referee (asu_msgs/ExplorationScore): the semantic map judged against the ground
+// truth, the run's progress as the scene sees it. Only in simulation.
+struct RefereeScore {
+  double stamp_s = 0.0;
+  std::int64_t gt_voxels = 0;        // ground-truth surface voxels with a class (observable ones)
+  std::int64_t observed_voxels = 0;  // of those, with a labelled surface voxel at or next to them
+  std::int64_t correct_voxels = 0;   // of those, labelled with the ground-truth class
+  double observed_fraction = 0.0;    // observed_voxels / gt_voxels
+  double correct_fraction = 0.0;     // correct_voxels / gt_voxels
+  double voxel_accuracy = 0.0;       // correct_voxels / observed_voxels
+  std::int64_t labelled_voxels = 0;  // surface voxels in the semantic map
+  int objects_total = 0, objects_identified = 0;
+  double distance_m = 0.0;  // driven, ground-truth odometry
+  double time_s = 0.0;      // simulated time since the referee started
+  int collisions = 0;
+};
+
 // A 2-D occupancy grid as nav_msgs/OccupancyGrid holds it: row-major from the origin cell, x
 // fastest; -1 unknown, 0..100 occupied probability in percent.
 struct Grid2d {

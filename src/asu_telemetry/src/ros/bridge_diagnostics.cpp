@@ -20,6 +20,8 @@ const char* BridgeProblemKey(BridgeProblem p) {
       return "rejected/bad_grid";
     case BridgeProblem::kNoTransform:
       return "dropped/no_transform";
+    case BridgeProblem::kBadRefereeScore:
+      return "rejected/bad_referee_score";
   }
   return "rejected/unknown";
 }

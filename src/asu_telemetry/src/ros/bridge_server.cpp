@@ -63,6 +63,7 @@ BridgeServer::BridgeServer(ros::NodeHandle nh, ros::NodeHandle nh_private, Bridg
   subs_.push_back(
       nh_.subscribe(topics::kSemanticObjects, 2, &BridgeServer::onSemanticObjects, this));
   subs_.push_back(nh_.subscribe(topics::kObstacleMap, 1, &BridgeServer::onGrid, this));
+  subs_.push_back(nh_.subscribe(topics::kRefereeScore, q, &BridgeServer::onRefereeScore, this));
   const double pose_hz = publisher_->config().channels.maxRateHz(Channel::kPose);
   if (pose_hz > 0.0) {
     pose_timer_ =
@@ -209,6 +210,15 @@ void BridgeServer::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     return reject(BridgeProblem::kBadGrid, topics::kObstacleMap, s.message());
   }
   send(Channel::kGrid, grid);
+}
+
+void BridgeServer::onRefereeScore(const asu_msgs::ExplorationScore::ConstPtr& msg) {
+  diagnostics_.inputReceived();
+  RefereeScore score;
+  if (Status s = ros_conv::FromRos(*msg, &score); !s.ok()) {
+    return reject(BridgeProblem::kBadRefereeScore, topics::kRefereeScore, s.message());
+  }
+  send(Channel::kReferee, score);
 }
 
 void BridgeServer::onFlushTimer(const ros::WallTimerEvent&) {

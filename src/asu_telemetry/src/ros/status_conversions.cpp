@@ -1,4 +1,5 @@
-// Planner, mapping and semantic statuses, objects and the obstacle grid (ros_conversions.h).
+// Planner, mapping and semantic statuses, objects, the obstacle grid and the referee's score
+// (ros_conversions.h).
 #include <cmath>
 #include <string>
 
@@ -220,6 +221,52 @@ void ToRos(const Grid2d& in, nav_msgs::OccupancyGrid* out) {
   out->info.origin.orientation.z = std::sin(0.5 * in.origin_yaw_rad);
   out->info.origin.orientation.w = std::cos(0.5 * in.origin_yaw_rad);
   out->data.assign(in.cells.begin(), in.cells.end());
+}
+
+Status FromRos(const asu_msgs::ExplorationScore& msg, RefereeScore* out) {
+  for (double v : {msg.observed_fraction, msg.correct_fraction, msg.voxel_accuracy, msg.distance_m,
+                   msg.time_s}) {
+    if (!std::isfinite(v)) return Status::Error("referee score with a non-finite value");
+  }
+  if (msg.observed_voxels > msg.gt_voxels || msg.correct_voxels > msg.observed_voxels ||
+      msg.objects_identified > msg.objects_total) {
+    return Status::Error("referee score: " + std::to_string(msg.correct_voxels) + " correct of " +
+                         std::to_string(msg.observed_voxels) + " observed of " +
+                         std::to_string(msg.gt_voxels) + " voxels, " +
+                         std::to_string(msg.objects_identified) + " of " +
+                         std::to_string(msg.objects_total) + " objects: not nested");
+  }
+  out->stamp_s = msg.header.stamp.toSec();
+  out->gt_voxels = static_cast<std::int64_t>(msg.gt_voxels);
+  out->observed_voxels = static_cast<std::int64_t>(msg.observed_voxels);
+  out->correct_voxels = static_cast<std::int64_t>(msg.correct_voxels);
+  out->observed_fraction = msg.observed_fraction;
+  out->correct_fraction = msg.correct_fraction;
+  out->voxel_accuracy = msg.voxel_accuracy;
+  out->labelled_voxels = static_cast<std::int64_t>(msg.labelled_voxels);
+  out->objects_total = static_cast<int>(msg.objects_total);
+  out->objects_identified = static_cast<int>(msg.objects_identified);
+  out->distance_m = msg.distance_m;
+  out->time_s = msg.time_s;
+  out->collisions = static_cast<int>(msg.collisions);
+  return Status::Ok();
+}
+
+void ToRos(const RefereeScore& in, asu_msgs::ExplorationScore* out) {
+  out->header.stamp = ros::Time(in.stamp_s);
+  out->header.frame_id = "map";
+  out->gt_voxels = static_cast<std::uint64_t>(in.gt_voxels);
+  out->observed_voxels = static_cast<std::uint64_t>(in.observed_voxels);
+  out->correct_voxels = static_cast<std::uint64_t>(in.correct_voxels);
+  out->observed_fraction = in.observed_fraction;
+  out->correct_fraction = in.correct_fraction;
+  out->voxel_accuracy = in.voxel_accuracy;
+  out->labelled_voxels = static_cast<std::uint64_t>(in.labelled_voxels);
+  out->objects_total = static_cast<std::uint32_t>(in.objects_total);
+  out->objects_identified = static_cast<std::uint32_t>(in.objects_identified);
+  out->distance_m = in.distance_m;
+  out->time_s = in.time_s;
+  out->collisions = static_cast<std::uint32_t>(in.collisions);
 }
 
 }  // namespace asu::telemetry::ros_conv

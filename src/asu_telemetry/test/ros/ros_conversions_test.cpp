@@ -296,6 +296,42 @@ TEST(RosConversions, StatusesAndObjectsRoundTrip) {
   EXPECT_EQ(c2, c);
 }
 
+TEST(RosConversions, RefereeScoreRoundTripsAndBadOnesAreRefused) {
+  asu_msgs::ExplorationScore m;
+  m.header.stamp = ros::Time(250.5);
+  m.header.frame_id = "map";
+  m.gt_voxels = 9000;
+  m.observed_voxels = 8307;
+  m.correct_voxels = 7001;
+  m.observed_fraction = 8307.0 / 9000.0;
+  m.correct_fraction = 7001.0 / 9000.0;
+  m.voxel_accuracy = 7001.0 / 8307.0;
+  m.labelled_voxels = 12345;
+  m.objects_total = 9;
+  m.objects_identified = 5;
+  m.distance_m = 12.25;
+  m.time_s = 150.5;
+  m.collisions = 2;
+  RefereeScore score;
+  ASSERT_TRUE(FromRos(m, &score).ok());
+  asu_msgs::ExplorationScore back;
+  ToRos(ThroughLcm(score), &back);
+  EXPECT_EQ(back, m) << "every field is carried";
+
+  asu_msgs::ExplorationScore bad = m;
+  bad.voxel_accuracy = kNaN;
+  EXPECT_FALSE(FromRos(bad, &score).ok());
+  bad = m;
+  bad.distance_m = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(FromRos(bad, &score).ok());
+  bad = m;
+  bad.correct_voxels = 8308;  // more correct than observed
+  const Status s = FromRos(bad, &score);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("not nested"), std::string::npos) << s.message();
+  EXPECT_DOUBLE_EQ(score.time_s, 150.5) << "out untouched by a refusal";
+}
+
 TEST(RosConversions, OccupancyGridRoundTripsAndBadOnesAreRefused) {
   nav_msgs::OccupancyGrid g;
   g.header.stamp = ros::Time(7.0);

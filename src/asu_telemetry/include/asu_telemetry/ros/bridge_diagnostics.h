@@ -23,8 +23,9 @@ enum class BridgeProblem {
   kBadDiagnosticStatus,   // rejected/bad_diagnostic_status: no name, unknown level
   kBadGrid,               // rejected/bad_grid: data size or geometry
   kNoTransform,           // dropped/no_transform: map -> base_link not available for ASU_POSE
+  kBadRefereeScore,       // rejected/bad_referee_score: non-finite, or counts not nested
 };
-constexpr int kNumBridgeProblems = 7;
+constexpr int kNumBridgeProblems = 8;
 const char* BridgeProblemKey(BridgeProblem p);
 
 class BridgeDiagnostics {

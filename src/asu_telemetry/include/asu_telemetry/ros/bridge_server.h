@@ -7,6 +7,7 @@
 #pragma once
 
 #include <asu_msgs/CollisionEvent.h>
+#include <asu_msgs/ExplorationScore.h>
 #include <asu_msgs/FusionStatus.h>
 #include <asu_msgs/OccupancyStatus.h>
 #include <asu_msgs/PlannerStatus.h>
@@ -49,6 +50,7 @@ class BridgeServer {
   void onSemanticStatus(const asu_msgs::SemanticStatus::ConstPtr& msg);
   void onSemanticObjects(const asu_msgs::SemanticObjects::ConstPtr& msg);
   void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onRefereeScore(const asu_msgs::ExplorationScore::ConstPtr& msg);
   void onPoseTimer(const ros::WallTimerEvent&);
   void onFlushTimer(const ros::WallTimerEvent&);
 

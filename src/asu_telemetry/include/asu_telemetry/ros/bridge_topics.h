@@ -16,5 +16,7 @@ inline constexpr const char* kOccupancyStatus = "occupancy_status";  // ASU_OCCU
 inline constexpr const char* kSemanticStatus = "semantic/status";    // ASU_SEMANTIC
 inline constexpr const char* kSemanticObjects = "semantic/objects";  // ASU_OBJECTS
 inline constexpr const char* kObstacleMap = "obstacle_map";          // ASU_GRID
+// Published by the simulator's referee only; without one nothing arrives and nothing is written.
+inline constexpr const char* kRefereeScore = "referee/score";  // ASU_REFEREE
 
 }  // namespace asu::telemetry::topics

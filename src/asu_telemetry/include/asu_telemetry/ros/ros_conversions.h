@@ -5,6 +5,7 @@
 #pragma once
 
 #include <asu_msgs/CollisionEvent.h>
+#include <asu_msgs/ExplorationScore.h>
 #include <asu_msgs/FusionStatus.h>
 #include <asu_msgs/OccupancyStatus.h>
 #include <asu_msgs/PlannerStatus.h>
@@ -41,6 +42,9 @@ Status FromRos(const asu_msgs::OccupancyStatus& msg, OccupancyStats* out);
 Status FromRos(const asu_msgs::SemanticStatus& msg, SemanticStats* out);
 Status FromRos(const asu_msgs::SemanticObjects& msg, ObjectList* out);
 Status FromRos(const nav_msgs::OccupancyGrid& msg, Grid2d* out);
+// The referee's score; refuses non-finite fractions, distance or time and counts that are not
+// nested (more observed than ground-truth voxels, ...).
+Status FromRos(const asu_msgs::ExplorationScore& msg, RefereeScore* out);
 
 void ToRos(const RobotPose& in, nav_msgs::Odometry* out);
 void ToRos(const Collision& in, asu_msgs::CollisionEvent* out);
@@ -53,5 +57,6 @@ void ToRos(const OccupancyStats& in, asu_msgs::OccupancyStatus* out);
 void ToRos(const SemanticStats& in, asu_msgs::SemanticStatus* out);  // the fields carried
 void ToRos(const ObjectList& in, asu_msgs::SemanticObjects* out);
 void ToRos(const Grid2d& in, nav_msgs::OccupancyGrid* out);
+void ToRos(const RefereeScore& in, asu_msgs::ExplorationScore* out);
 
 }  // namespace asu::telemetry::ros_conv

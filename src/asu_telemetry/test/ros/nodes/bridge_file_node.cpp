@@ -52,6 +52,7 @@ TEST(BridgeFile, MirrorsEveryChannelAndSurvivesMalformedInput) {
                Count(watcher, "rejected/planner_stage_mismatch") >= 1 &&
                Count(watcher, "rejected/bad_diagnostic_status") >= 2 &&
                Count(watcher, "rejected/bad_grid") >= 1 &&
+               Count(watcher, "rejected/bad_referee_score") >= 2 &&
                Count(watcher, "empty_diagnostic_arrays") >= 1;
       },
       10.0);
@@ -74,9 +75,10 @@ TEST(BridgeFile, MirrorsEveryChannelAndSurvivesMalformedInput) {
   const Status s = ReadLcmLog(log_path, &log);
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(log.undecodable, 0u);
-  for (const char* channel : {"ASU_POSE", "ASU_ODOM", "ASU_GROUND_TRUTH", "ASU_PLANNER", "ASU_NBV",
-                              "ASU_PATH", "ASU_HEALTH", "ASU_FUSION", "ASU_OCCUPANCY",
-                              "ASU_SEMANTIC", "ASU_OBJECTS", "ASU_GRID", "ASU_COLLISION"}) {
+  for (const char* channel :
+       {"ASU_POSE", "ASU_ODOM", "ASU_GROUND_TRUTH", "ASU_PLANNER", "ASU_NBV", "ASU_PATH",
+        "ASU_HEALTH", "ASU_FUSION", "ASU_OCCUPANCY", "ASU_SEMANTIC", "ASU_OBJECTS", "ASU_GRID",
+        "ASU_COLLISION", "ASU_REFEREE"}) {
     EXPECT_EQ(log.channels.count(channel), 1u) << channel;
   }
   // No malformed value got through.
@@ -118,6 +120,16 @@ TEST(BridgeFile, MirrorsEveryChannelAndSurvivesMalformedInput) {
   EXPECT_EQ(log.collisions.back().value.total_collisions, 15);
   EXPECT_EQ(LastOf(log.fusion)->frames_integrated, 150);
   ASSERT_EQ(LastOf(log.semantic)->voxels_per_class.size(), 17u);
+  const RefereeScore* score = LastOf(log.referee);
+  ASSERT_NE(score, nullptr);
+  EXPECT_EQ(score->observed_voxels, 150);
+  EXPECT_DOUBLE_EQ(score->observed_fraction, 0.15);
+  EXPECT_EQ(score->objects_identified, 3);
+  EXPECT_NEAR(score->distance_m, 1.5, 1e-9);
+  for (const auto& r : log.referee) {
+    EXPECT_TRUE(std::isfinite(r.value.voxel_accuracy) && r.value.observed_voxels <= 1000)
+        << "a malformed score got through";
+  }
 
   // Health: the fake node's status in the key convention, and the bridge's own status.
   const NodeHealth* fake = nullptr;

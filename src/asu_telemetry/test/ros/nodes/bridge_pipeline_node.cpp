@@ -77,6 +77,8 @@ TEST(BridgePipeline, NodesReportHealthAndTheBridgeMirrorsIt) {
   EXPECT_FALSE(log.fusion.empty());
   EXPECT_FALSE(log.occupancy.empty());
   EXPECT_TRUE(log.last_grid.has_value());
+  EXPECT_TRUE(log.referee.empty()) << "no referee runs here: nothing on ASU_REFEREE";
+  EXPECT_EQ(log.channels.count("ASU_REFEREE"), 0u);
   bool fusion_health = false, sim_rejected = false;
   for (const auto& h : log.health) {
     if (h.value.name == kFusion) {

@@ -1,6 +1,7 @@
 #include "bridge_test_support.h"
 
 #include <asu_msgs/CollisionEvent.h>
+#include <asu_msgs/ExplorationScore.h>
 #include <asu_msgs/FusionStatus.h>
 #include <asu_msgs/OccupancyStatus.h>
 #include <asu_msgs/PlannerStatus.h>
@@ -108,12 +109,13 @@ InputPublisher::InputPublisher(ros::NodeHandle nh) : nh_(nh) {
   semantic_ = nh_.advertise<asu_msgs::SemanticStatus>("semantic/status", 10);
   objects_ = nh_.advertise<asu_msgs::SemanticObjects>("semantic/objects", 10);
   grid_ = nh_.advertise<nav_msgs::OccupancyGrid>("obstacle_map", 10);
+  referee_ = nh_.advertise<asu_msgs::ExplorationScore>("referee/score", 10);
 }
 
 bool InputPublisher::connected(size_t n) const {
   for (const ros::Publisher* p :
        {&odom_, &gt_, &collision_, &planner_, &nbv_, &path_, &diagnostics_, &fusion_, &occupancy_,
-        &semantic_, &objects_, &grid_}) {
+        &semantic_, &objects_, &grid_, &referee_}) {
     if (p->getNumSubscribers() < n) return false;
   }
   return true;
@@ -226,6 +228,19 @@ void InputPublisher::publishGood(int i) {
   collision.object_name = "chair_1";
   collision.total_collisions = static_cast<std::uint32_t>(i);
   collision_.publish(collision);
+  asu_msgs::ExplorationScore score;
+  score.header.stamp = stamp;
+  score.gt_voxels = 1000;
+  score.observed_voxels = 10 * i;
+  score.correct_voxels = 8 * i;
+  score.observed_fraction = 0.01 * i;
+  score.correct_fraction = 0.008 * i;
+  score.voxel_accuracy = 0.8;
+  score.objects_total = 5;
+  score.objects_identified = static_cast<std::uint32_t>(i / 5);
+  score.distance_m = 0.1 * i;
+  score.time_s = i;
+  referee_.publish(score);
 }
 
 void InputPublisher::publishMalformed(int i) {
@@ -269,6 +284,13 @@ void InputPublisher::publishMalformed(int i) {
   grid.info.origin.orientation.w = 1.0;
   grid.data.assign(99, 0);
   grid_.publish(grid);
+  asu_msgs::ExplorationScore score;
+  score.gt_voxels = 10;
+  score.observed_voxels = 20;  // more observed than there are
+  referee_.publish(score);
+  score.observed_voxels = 5;
+  score.voxel_accuracy = kNaN;
+  referee_.publish(score);
 }
 
 void InputPublisher::publishPlanner(double entropy_nats) {

@@ -38,7 +38,8 @@ class InputPublisher {
   void publishGood(int i);
   // NaN odometry, ground truth and NBV, a zero quaternion on tf, a path with a NaN pose, planner
   // stage arrays of different lengths, an empty DiagnosticArray, a status without a name or
-  // with level 9, a grid whose data is too short.
+  // with level 9, a grid whose data is too short, referee scores with more observed than
+  // ground-truth voxels and with a NaN accuracy.
   void publishMalformed(int i);
   // Planner status with total_entropy_nats = value (the rate-limit test).
   void publishPlanner(double entropy_nats);
@@ -47,7 +48,7 @@ class InputPublisher {
   ros::NodeHandle nh_;
   tf2_ros::TransformBroadcaster tf_;
   ros::Publisher odom_, gt_, collision_, planner_, nbv_, path_, diagnostics_, fusion_, occupancy_,
-      semantic_, objects_, grid_;
+      semantic_, objects_, grid_, referee_;
 };
 
 // The latest status of every name on /diagnostics.
