@@ -11,9 +11,9 @@ namespace asu::recordings {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr long kLocalWindow = 400;              // pool entries either side (~5 sampled rows)
+constexpr long kLocalWindow = 400;               // pool entries either side (~5 sampled rows)
 constexpr std::size_t kMaxScoredPoints = 30000;  // per candidate
-constexpr double kMinSpreadM = 0.15;            // between a candidate's three points
+constexpr double kMinSpreadM = 0.15;             // between a candidate's three points
 
 struct Plane {
   Vector3d n = Vector3d::UnitZ();
@@ -233,7 +233,8 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   fit.found = true;
   fit.T_map_world = MapFromPlane(refined.n, refined.d);
   ss << "floor found: " << fit.inliers << " of " << fit.points << " points within " << thr
-     << " m (rms " << fit.rms_m << " m, " << fit.below << " points below it), tilt " << fit.tilt_deg << " deg from the cameras' up";
+     << " m (rms " << fit.rms_m << " m, " << fit.below << " points below it), tilt " << fit.tilt_deg
+     << " deg from the cameras' up";
   fit.message = ss.str();
   return fit;
 }

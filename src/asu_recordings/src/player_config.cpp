@@ -36,8 +36,8 @@ Status FirstFrames(const PlayerConfig& config, const PreparedRecording& p, Floor
   }
   if (!wanted || i >= p.end || !frame.has_pose) return Status::Ok();
   const FloorFitConfig& f = config.floor;
-  const std::size_t stride = std::max<std::size_t>(
-      1, std::min<std::size_t>(f.frame_stride, (p.end - i) / f.num_frames));
+  const std::size_t stride =
+      std::max<std::size_t>(1, std::min<std::size_t>(f.frame_stride, (p.end - i) / f.num_frames));
   for (int k = 0; k < f.num_frames; ++k) {
     const std::size_t slot = i + k * stride;
     // The slot's first posed frame (the first slot's is read already).

@@ -80,8 +80,8 @@ bool WallSamples::add(const RgbdFrame& frame, const PinholeCamera& camera,
       const double z0 = depth.at<float>(v, u);
       if (!(z0 >= config.min_depth_m && z0 <= config.max_depth_m)) continue;
       // The patch's half-width in pixels at this depth; at least 2 px so that samples differ.
-      const int r = std::max(2, static_cast<int>(std::lround(config.patch_radius_m *
-                                                             camera.fx_px / z0)));
+      const int r =
+          std::max(2, static_cast<int>(std::lround(config.patch_radius_m * camera.fx_px / z0)));
       if (u - r < 0 || v - r < 0 || u + r >= depth.cols || v + r >= depth.rows) continue;
       int n = 0;
       Vector3d centroid = Vector3d::Zero();
@@ -147,7 +147,8 @@ WallAlignment EstimateWallAlignment(const WallSamples& s, const Eigen::Matrix3d&
       smooth[b] += w * hist[((b + k) % kBins + kBins) % kBins];
     }
   }
-  const int best = static_cast<int>(std::max_element(smooth.begin(), smooth.end()) - smooth.begin());
+  const int best =
+      static_cast<int>(std::max_element(smooth.begin(), smooth.end()) - smooth.begin());
   const double window = config.window_deg * kDeg;
   double mode = (best + 0.5) * kDeg;
   for (int it = 0; it < 3; ++it) mode = RefineMode(azimuths, mode, window);
@@ -169,9 +170,9 @@ WallAlignment EstimateWallAlignment(const WallSamples& s, const Eigen::Matrix3d&
   }
   out.found = true;
   out.yaw_rad = yaw;
-  ss << "walls aligned: the map turned by " << yaw / kDeg << " deg about z; "
-     << 100.0 * out.support << "% of " << out.vertical_normals
-     << " vertical-surface normals within " << config.window_deg << " deg of the walls' axes";
+  ss << "walls aligned: the map turned by " << yaw / kDeg << " deg about z; " << 100.0 * out.support
+     << "% of " << out.vertical_normals << " vertical-surface normals within " << config.window_deg
+     << " deg of the walls' axes";
   out.message = ss.str();
   return out;
 }

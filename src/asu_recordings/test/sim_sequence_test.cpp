@@ -101,9 +101,9 @@ TEST_P(SimWalls, PreparedMapIsWallAligned) {
   PreparedRecording plain;
   ASSERT_TRUE(PrepareRecording(player, &plain).ok());
   EXPECT_TRUE(plain.walls.message.empty());
-  EXPECT_GT(std::abs(std::remainder(YawOf(plain.T_map_world * config.T_world_map) * 180.0 / M_PI,
-                                    90.0)),
-            30.0);
+  EXPECT_GT(
+      std::abs(std::remainder(YawOf(plain.T_map_world * config.T_world_map) * 180.0 / M_PI, 90.0)),
+      30.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Pitch, SimWalls, ::testing::Values(0.0, 20.0));

@@ -104,8 +104,8 @@ TEST_P(WallYaw, BoxRoomTurnedByAKnownYawIsRecoveredWithin1Deg) {
 
 // 80 deg turns back by 10 deg (not by 80), -50 by -40, 100 by -10.
 INSTANTIATE_TEST_SUITE_P(Yaws, WallYaw,
-                         ::testing::Values(0.0, 7.0, 30.0, -20.0, 44.0, -44.0, 80.0, -50.0,
-                                           100.0, 172.0));
+                         ::testing::Values(0.0, 7.0, 30.0, -20.0, 44.0, -44.0, 80.0, -50.0, 100.0,
+                                           172.0));
 
 TEST(WallAlignment, Modulo90PicksTheSmallestTurn) {
   const Room room(80.0 * kDeg);
@@ -128,16 +128,15 @@ TEST(WallAlignment, AfterTheFloorFitOfATiltedWorld) {
   const Vector3d up = room.R_world_room * Vector3d::UnitZ();
   for (int i = 0; i < 5; ++i) {
     const double h = (20.0 + 70.0 * i) * kDeg;
-    const Isometry3d T = LookAlong(room.toWorld(Vector3d(0.3 * i - 0.5, 0.1 * i, 1.3)),
-                                   room.R_world_room * Vector3d(std::cos(h), std::sin(h), -0.5),
-                                   up);
+    const Isometry3d T =
+        LookAlong(room.toWorld(Vector3d(0.3 * i - 0.5, 0.1 * i, 1.3)),
+                  room.R_world_room * Vector3d(std::cos(h), std::sin(h), -0.5), up);
     floor.add(RenderFrame(scene, camera, T, i), camera, floor_config);
   }
   const FloorFit fit = FitFloor(floor, floor_config);
   ASSERT_TRUE(fit.found) << fit.message;
-  const WallAlignment a =
-      EstimateWallAlignment(Sample(scene, room, 0.003), fit.T_map_world.linear(),
-                            SmallCameraConfig());
+  const WallAlignment a = EstimateWallAlignment(Sample(scene, room, 0.003),
+                                                fit.T_map_world.linear(), SmallCameraConfig());
   ASSERT_TRUE(a.found) << a.message;
   const Isometry3d T_map_world = TurnAboutZ(fit.T_map_world, a.yaw_rad);
   const Eigen::Matrix3d R_map_room = T_map_world.linear() * room.R_world_room;

@@ -3,10 +3,11 @@
 // on back-projected points of frames spread over the first part of the recording, with the
 // cameras' "up" (-y of the optical frame) as the prior: candidate planes go through three points
 // that lie lower than every camera (along the prior) by min_camera_height_m, must be within
-// max_tilt_deg of the prior and lie below every camera by at least min_camera_height_m; among those the plane with the most inliers minus the
-// points clearly below it wins (a table top has the floor beneath it), refined by least squares.
-// Half the candidates take their 2nd and 3rd points near the 1st (same frame, nearby rows), so
-// that a floor that is a tenth of the points is still drawn often enough.
+// max_tilt_deg of the prior and lie below every camera by at least min_camera_height_m; among those
+// the plane with the most inliers minus the points clearly below it wins (a table top has the floor
+// beneath it), refined by least squares. Half the candidates take their 2nd and 3rd points near the
+// 1st (same frame, nearby rows), so that a floor that is a tenth of the points is still drawn often
+// enough.
 #pragma once
 
 #include <cstdint>

@@ -21,7 +21,7 @@ namespace asu::recordings {
 // Field names are the player's parameters without their "wall_" prefix (validate() names them
 // with it, e.g. "wall_min_support").
 struct WallAlignmentConfig {
-  int pixel_stride = 8;         // a patch centred on every n-th pixel in both directions
+  int pixel_stride = 8;  // a patch centred on every n-th pixel in both directions
   double min_depth_m = 0.3;
   double max_depth_m = 4.0;
   double patch_radius_m = 0.1;  // the patch's half-width on the surface (5 x 5 samples)
@@ -47,10 +47,10 @@ struct WallAlignment {
   // The turn about the map's z that puts the walls along x and y, in (-45, 45] deg (the smallest
   // of the four that do); 0 when not found.
   double yaw_rad = 0.0;
-  double support = 0.0;       // share of the vertical normals within window_deg of the mode
-  int vertical_normals = 0;   // normals within max_tilt_deg of horizontal in the map
-  int normals = 0;            // all normals sampled
-  std::string message;        // what was found, or why the heading is kept
+  double support = 0.0;      // share of the vertical normals within window_deg of the mode
+  int vertical_normals = 0;  // normals within max_tilt_deg of horizontal in the map
+  int normals = 0;           // all normals sampled
+  std::string message;       // what was found, or why the heading is kept
 };
 
 // R_map_world: the gravity alignment (the floor fit's rotation) the normals are seen in.

@@ -25,9 +25,10 @@ constexpr char kUsage[] =
     "         ... (publishes the recording on the camera topics in simulated time on /clock)\n"
     "       asu_rgbd_player DIR --bag OUT.bag [--format F] [--depth-encoding E] [--camera NAME]\n"
     "         [--fx F --fy F --cx C --cy C] [--start-frame N] [--max-frames N] [--no-floor-fit]\n"
-    "         [--require-floor] [--no-wall-alignment] [--T-map-world 'x y z qx qy qz qw'] [--frame-rate HZ]\n"
-    "         [--depth-units-per-m U] [--info FILE]   (writes a rosbag; no ROS master needed)\n"
-    "Layouts, parameters, the floor fit: src/asu_recordings/README.md\n";
+    "         [--require-floor] [--no-wall-alignment] [--T-map-world 'x y z qx qy qz qw']\n"
+    "         [--frame-rate HZ] [--depth-units-per-m U] [--info FILE]\n"
+    "         (writes a rosbag; no ROS master needed)\n"
+    "Layouts, parameters, the floor fit and the wall alignment: src/asu_recordings/README.md\n";
 
 void LogPrepared(const asu::recordings::PreparedRecording& rec, std::ostream& out) {
   const asu::PinholeCamera& c = rec.camera;
