@@ -8,7 +8,8 @@
 # houses furnished with the library models that splits.json "models" keeps out of training).
 #   scripts/bench_semantic.sh [--json FILE] [--seeds A-B] [--model PATH] [--world FILE]...
 #                             [--model-library DIR|none] [-- BENCH_OPTIONS...]
-# Options after -- go to asu_semantic_bench (e.g. --frames 300, --window-pairs 2, --world-frames).
+# Options after -- go to asu_semantic_bench (e.g. --frames 300, --window-pairs 2, --world-frames,
+# --image-model FILE --image-weights 0,0.5,1,2: the 2-D path of issue #19, JSON "image_fusion").
 # The bookstore is read from ../shared/worlds (reported skipped when absent); --model-library
 # defaults to ../shared/models/<splits.json models.library> (pal_furniture); the split is skipped
 # when the folder or splits.json models.heldout is absent.
@@ -35,7 +36,7 @@ while (($#)); do
       WORLDS+=(--world "$2"); shift 2 ;;
     --model-library) LIBRARY="$2"; shift 2 ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,19p "$0"; exit 0 ;;
     *) echo "bench_semantic.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -137,6 +138,14 @@ for name, w in ours.get("worlds", {}).items():
     print("  world %s: accuracy %.4g, mIoU %.4g, %d voxels, load skipped %d, warnings %d\n"
           "    IoU: %s" % (name, w["voxel_accuracy"], w["mean_iou"], w["voxels"],
                          w["load_skipped"], w["load_warnings"], ious))
+def image_fusion(where, entries):
+    for e in entries or []:
+        print("  image fusion %-14s weight %-5g accuracy %.4g, mIoU %.4g" % (
+            where, e["weight"], e["voxel_accuracy"], e["mean_iou"]))
+image_fusion("(houses)", ours.get("image_fusion"))
+for name, w in ours.get("worlds", {}).items():
+    image_fusion("(" + name + ")", w.get("image_fusion"))
+image_fusion("(held-out)", ours.get("heldout_models", {}).get("image_fusion"))
 print("  OpenCV %.3f ms/block vs onnxruntime %s %.3f ms/block (1 thread, batch 64): OpenCV/ORT time "
       "%.2f; max abs logit diff %.3g" % (ours["opencv_ms_per_block"], ours["onnxruntime_version"],
       ours["onnxruntime_ms_per_block"], ours["opencv_over_onnxruntime_time"],
