@@ -34,7 +34,7 @@ def save(fig, out_dir, name, written):
 
 def plot_planner(s, out_dir, written, name, title):
     """Distance travelled and the planner's own figures (known volume, remaining information)."""
-    fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    fig, axes = plt.subplots(4, 1, figsize=(8, 10), sharex=True)
     pose = s["pose"] if s["pose"]["t_s"] else s["ground_truth"]
     t = np.asarray(pose["t_s"], dtype=float)
     if t.size > 1:
@@ -47,14 +47,19 @@ def plot_planner(s, out_dir, written, name, title):
     if known["t_s"]:
         axes[1].plot(known["t_s"], 100.0 * np.asarray(known["fraction"]), color="tab:green")
     axes[1].set_ylabel("known volume\n(% of the planner's\nbounding box)")
-    for key, label in (("planner_entropy", "planner (weighted, + frontier)"),
-                       ("occupancy_entropy", "occupancy map"), ("semantic_entropy", "semantic map")):
+    # The planner's total and the maps' entropies differ by orders of magnitude: two panels.
+    if s["planner_entropy"]["t_s"]:
+        axes[2].plot(s["planner_entropy"]["t_s"], s["planner_entropy"]["nats"],
+                     color="tab:blue")
+    axes[2].set_ylabel("remaining information\n(planner: weighted\nentropy + frontier, nats)")
+    for key, label, color in (("occupancy_entropy", "occupancy map", "tab:orange"),
+                              ("semantic_entropy", "semantic map", "tab:green")):
         if s[key]["t_s"]:
-            axes[2].plot(s[key]["t_s"], s[key]["nats"], label=label)
-    axes[2].set_ylabel("remaining information\n(occupancy / semantic\nentropy, nats)")
-    axes[2].set_xlabel("simulated time (s)")
-    if axes[2].lines:
-        axes[2].legend(loc="upper right")
+            axes[3].plot(s[key]["t_s"], s[key]["nats"], label=label, color=color)
+    axes[3].set_ylabel("occupancy / semantic\nentropy of the maps\n(nats)")
+    axes[3].set_xlabel("simulated time (s)")
+    if axes[3].lines:
+        axes[3].legend(loc="upper left", fontsize="small")
     for ax in axes:
         ax.grid(True, alpha=0.3)
         if not ax.lines:
