@@ -59,31 +59,30 @@ nlohmann::json ImageFusionFigures::weightsJson() const {
 
 nlohmann::json ImageFusionFigures::statsJson(const ImageFusionSetup& setup) const {
   const double n = static_cast<double>(std::max<std::size_t>(1, target_voxels));
-  return {
-      {"image_model", setup.model_path},
-      {"every_frames", setup.every},
-      {"pooling", setup.mode == ViewPoolingMode::kMean ? "mean" : "max"},
-      {"eps", kViewEvidenceEps},
-      {"definition",
-       "combined = normalised exp(log p3d + weight * log(pooled + eps)) of each target voxel "
-       "(weight 0: the 3-D map's label); pooled = the voxel's image evidence, else that of its "
-       "nearest neighbour ring within one voxel (view_pooling.h)"},
-      {"images", image_ms.size()},
-      {"ms_per_image_median", Quantile(image_ms, 0.5)},
-      {"ms_per_image_mean", Mean(image_ms)},
-      {"pooling_ms_per_view_median", Quantile(pooling_ms, 0.5)},
-      {"pooling_ms_per_view_mean", Mean(pooling_ms)},
-      {"cells_used", cells_used},
-      {"cells_invalid", cells_invalid},
-      {"cells_out_of_range", cells_out_of_range},
-      {"memory_bytes_max", max_memory_bytes},
-      {"pooled_voxels_max", max_pooled_voxels},
-      {"pooled_blocks_max", max_pooled_blocks},
-      {"target_voxels", target_voxels},
-      {"covered_own_fraction", covered_own / n},
-      {"covered_neighbour_fraction", covered_neighbour / n},
-      {"image_only_on_covered", Scores(image_only)},
-      {"three_d_on_covered", Scores(three_d_on_covered)}};
+  return {{"image_model", setup.model_path},
+          {"every_frames", setup.every},
+          {"pooling", setup.mode == ViewPoolingMode::kMean ? "mean" : "max"},
+          {"eps", kViewEvidenceEps},
+          {"definition",
+           "combined = normalised exp(log p3d + weight * log(pooled + eps)) of each target voxel "
+           "(weight 0: the 3-D map's label); pooled = the voxel's image evidence, else that of its "
+           "nearest neighbour ring within one voxel (view_pooling.h)"},
+          {"images", image_ms.size()},
+          {"ms_per_image_median", Quantile(image_ms, 0.5)},
+          {"ms_per_image_mean", Mean(image_ms)},
+          {"pooling_ms_per_view_median", Quantile(pooling_ms, 0.5)},
+          {"pooling_ms_per_view_mean", Mean(pooling_ms)},
+          {"cells_used", cells_used},
+          {"cells_invalid", cells_invalid},
+          {"cells_out_of_range", cells_out_of_range},
+          {"memory_bytes_max", max_memory_bytes},
+          {"pooled_voxels_max", max_pooled_voxels},
+          {"pooled_blocks_max", max_pooled_blocks},
+          {"target_voxels", target_voxels},
+          {"covered_own_fraction", covered_own / n},
+          {"covered_neighbour_fraction", covered_neighbour / n},
+          {"image_only_on_covered", Scores(image_only)},
+          {"three_d_on_covered", Scores(three_d_on_covered)}};
 }
 
 std::string ImageFusionFigures::summary() const {

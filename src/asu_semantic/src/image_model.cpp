@@ -27,8 +27,8 @@ std::string ShapeText(const cv::Mat& m) {
 
 struct ImageModel::Impl {
   cv::dnn::Net net;
-  cv::Mat small;             // 160 x 120 RGB bytes (resize scratch)
-  std::vector<float> chw;    // the input blob
+  cv::Mat small;           // 160 x 120 RGB bytes (resize scratch)
+  std::vector<float> chw;  // the input blob
 };
 
 Status ImageModelConfig::validate() const {
@@ -67,8 +67,8 @@ Status ImageModel::Load(const ImageModelConfig& config, std::unique_ptr<ImageMod
     }
   } catch (const cv::Exception& e) {
     probe = Status::Error("image model " + path + ": not a readable ONNX network taking `" +
-                          kInputName + "` 1x3x120x160 and giving `" + kOutputName +
-                          "` (" + e.msg + ")");
+                          kInputName + "` 1x3x120x160 and giving `" + kOutputName + "` (" + e.msg +
+                          ")");
   }
   cv::utils::logging::setLogLevel(level);
   if (!probe.ok()) return probe;

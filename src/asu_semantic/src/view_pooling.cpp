@@ -77,8 +77,7 @@ ViewPooling::ViewPooling(const ViewPoolingConfig& config) : config_(config) {
 }
 
 Status ViewPooling::addView(const DepthImageView& depth, const PinholeCamera& camera,
-                            const Isometry3d& T_map_optical, const float* prob,
-                            ViewStats* stats) {
+                            const Isometry3d& T_map_optical, const float* prob, ViewStats* stats) {
   if (Status s = camera.validate(); !s.ok()) return Status::Error("camera: " + s.message());
   if (depth.width_px != camera.width_px || depth.height_px != camera.height_px) {
     return Status::Error("depth image " + std::to_string(depth.width_px) + "x" +

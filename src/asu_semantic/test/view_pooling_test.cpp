@@ -62,8 +62,8 @@ void AddTwoViews(ViewPooling* pool, const PlaneViews& pv) {
   const std::vector<float> d1 = PlaneDepth(pv.cam, pv.first);
   const std::vector<float> d2 = PlaneDepth(pv.cam, pv.second);
   ViewStats s1, s2;
-  ASSERT_TRUE(pool->addView({640, 480, d1.data()}, pv.cam, pv.first, Uniform2(0.6f).data(), &s1)
-                  .ok());
+  ASSERT_TRUE(
+      pool->addView({640, 480, d1.data()}, pv.cam, pv.first, Uniform2(0.6f).data(), &s1).ok());
   EXPECT_EQ(s1.cells_used, static_cast<std::size_t>(kImageCells));
   EXPECT_EQ(s1.cells_invalid + s1.cells_out_of_range, 0u);
   ASSERT_TRUE(
@@ -82,7 +82,8 @@ TEST(ViewPooling, APlaneSeenTwiceLandsInItsVoxelsWithCountsAndMeans) {
   int views = 0;
   for (int x = -80; x <= 80; ++x)
     for (int y = -60; y <= 60; ++y) {
-      for (int z : {kLayer - 1, kLayer + 1}) EXPECT_FALSE(pool.pooled(VoxelIndex(x, y, z), p, &views));
+      for (int z : {kLayer - 1, kLayer + 1})
+        EXPECT_FALSE(pool.pooled(VoxelIndex(x, y, z), p, &views));
       if (!pool.pooled(VoxelIndex(x, y, kLayer), p, &views)) continue;
       ++in_layer;
       ASSERT_GE(views, 1);

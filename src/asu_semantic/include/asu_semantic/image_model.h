@@ -17,7 +17,7 @@
 
 namespace asu::semantic {
 
-constexpr int kImageWidthPx = 160;   // the network's grid ("cells"), 1/4 of 640 x 480
+constexpr int kImageWidthPx = 160;  // the network's grid ("cells"), 1/4 of 640 x 480
 constexpr int kImageHeightPx = 120;
 constexpr int kImageCells = kImageWidthPx * kImageHeightPx;
 

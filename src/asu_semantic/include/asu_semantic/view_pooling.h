@@ -107,8 +107,8 @@ class ViewPooling {
   ViewPoolingConfig config_;
   std::unordered_map<BlockIndex, Block, IndexHash> blocks_;
   std::size_t num_views_ = 0, num_voxels_ = 0;
-  std::vector<Hit> hits_;       // scratch of addView
-  std::vector<float> depths_;   // scratch of a cell's depths
+  std::vector<Hit> hits_;      // scratch of addView
+  std::vector<float> depths_;  // scratch of a cell's depths
 };
 
 // Late fusion of the 3-D network's distribution p3d with a voxel's pooled image evidence (both
