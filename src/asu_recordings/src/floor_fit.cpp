@@ -13,6 +13,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr long kLocalWindow = 400;               // pool entries either side (~5 sampled rows)
 constexpr std::size_t kMaxScoredPoints = 30000;  // per candidate
+constexpr double kMaxBelowShare = 0.05;          // of a lowest plane's inliers
 constexpr double kMinSpreadM = 0.15;             // between a candidate's three points
 
 struct Plane {
@@ -163,8 +164,12 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
   };
   // Candidates are scored on an even subset of the points (refined on all of them).
   const std::size_t step = (pts.size() + kMaxScoredPoints - 1) / kMaxScoredPoints;
-  Plane best;
-  long best_score = std::numeric_limits<long>::min();
+  // A floor is the lowest large horizontal plane: a candidate with enough inliers and next to
+  // nothing below it wins over any with much below it (a large table top in front of level
+  // cameras can have more inliers than the floor seen beyond it), else the best score does.
+  Plane best, best_lowest;
+  long best_score = std::numeric_limits<long>::min(), best_lowest_score = best_score;
+  const long needed_scored = static_cast<long>(needed / step);
   int plausible = 0;
   for (int it = 0; it < config.iterations; ++it) {
     const std::size_t ia = pick_pool(rng);
@@ -198,6 +203,11 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
       best_score = inliers - below;
       best = p;
     }
+    if (inliers >= needed_scored && below <= kMaxBelowShare * inliers &&
+        inliers - below > best_lowest_score) {
+      best_lowest_score = inliers - below;
+      best_lowest = p;
+    }
   }
   if (plausible == 0) {
     fit.message = "no floor: no plane within " + std::to_string(config.max_tilt_deg) +
@@ -205,6 +215,7 @@ FloorFit FitFloor(const FloorSamples& s, const FloorFitConfig& config) {
                   " points)";
     return fit;
   }
+  if (best_lowest_score > std::numeric_limits<long>::min()) best = best_lowest;
   Plane refined = Refine(pts, best, thr, up);
   refined = Refine(pts, refined, thr, up);
   if (!Plausible(refined, s, up, cos_max_tilt, config.min_camera_height_m)) refined = best;

@@ -124,6 +124,26 @@ TEST(FloorFit, HorizontalCamerasInAClosedRoom) {
   EXPECT_LT(fit.inliers, fit.points / 4) << "the floor should be a small share here";
 }
 
+// Level cameras 1.1 m up with a large table top (0.75 m) filling much of the lower image: the
+// floor is seen only beyond it and at the sides, and is still the one found, not the table.
+TEST(FloorFit, LevelCamerasOverALargeTableFindTheFloorBelowIt) {
+  const TiltedRoom room;
+  const std::vector<PlanePatch> scene = {
+      room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9),
+      room.plane(Vector3d::UnitZ(), Vector3d(2.0, 0.0, 0.75), 1.0, {90, 60, 30}),  // table top
+      room.plane(Vector3d::UnitX(), Vector3d(4.5, 0, 0), 1e9),
+      room.plane(Vector3d::UnitY(), Vector3d(0, 2.5, 0), 1e9),
+      room.plane(Vector3d::UnitY(), Vector3d(0, -2.5, 0), 1e9)};
+  const FloorSamples samples = Sample(scene, room,
+                                      {{{0, 0, 1.1}, {1, 0, 0}},
+                                       {{0.2, 0.3, 1.1}, {1, -0.2, 0}},
+                                       {{0.1, -0.4, 1.1}, {1, 0.3, 0}},
+                                       {{0.3, 0.1, 1.1}, {1, 0.1, -0.05}}},
+                                      0.005);
+  const FloorFit fit = FitFloor(samples, SmallCameraConfig());
+  ExpectFloorAtZeroAndNormalUp(fit, room);
+}
+
 TEST(FloorFit, SameSeedSameResult) {
   const TiltedRoom room;
   const std::vector<PlanePatch> scene = {room.plane(Vector3d::UnitZ(), Vector3d::Zero(), 1e9)};
