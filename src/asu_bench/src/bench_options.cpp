@@ -23,6 +23,10 @@ constexpr MethodEntry kMethods[] = {
     {Method::kDijkstra, "dijkstra"},
     {Method::kFixedForward, "fixed_forward"},
 };
+// Named in --methods only (after the others in report order).
+constexpr MethodEntry kOptInMethods[] = {
+    {Method::kOursTour, "ours_tour"},
+};
 
 Status ParseNumber(const std::string& option, const std::string& text, double* out) {
   try {
@@ -52,7 +56,7 @@ Status ParseMethods(const std::string& text, std::vector<Method>* out) {
     Method m;
     if (!MethodFromName(name, &m)) {
       return Status::Error("--methods: unknown method '" + name + "' (known: ours, occupancy_only,"
-                           " semantic_only, nearest_frontier, dijkstra, fixed_forward)");
+                           " semantic_only, nearest_frontier, dijkstra, fixed_forward, ours_tour)");
     }
     for (Method seen : *out) {
       if (seen == m) return Status::Error("--methods: '" + name + "' given twice");
@@ -61,8 +65,9 @@ Status ParseMethods(const std::string& text, std::vector<Method>* out) {
   }
   if (out->empty()) return Status::Error("--methods: empty list");
   // Report order, whatever the order given.
-  std::vector<Method> ordered;
-  for (Method m : AllMethods()) {
+  std::vector<Method> ordered, order = AllMethods();
+  for (const MethodEntry& e : kOptInMethods) order.push_back(e.method);
+  for (Method m : order) {
     for (Method given : *out) {
       if (given == m) ordered.push_back(m);
     }
@@ -99,11 +104,20 @@ const char* MethodName(Method m) {
   for (const MethodEntry& e : kMethods) {
     if (e.method == m) return e.name;
   }
+  for (const MethodEntry& e : kOptInMethods) {
+    if (e.method == m) return e.name;
+  }
   return "unknown";
 }
 
 bool MethodFromName(const std::string& name, Method* m) {
   for (const MethodEntry& e : kMethods) {
+    if (name == e.name) {
+      *m = e.method;
+      return true;
+    }
+  }
+  for (const MethodEntry& e : kOptInMethods) {
     if (name == e.name) {
       *m = e.method;
       return true;
@@ -131,6 +145,9 @@ planner::ExplorationConfig PlannerConfigFor(Method m, const planner::Exploration
       break;
     case Method::kFixedForward:
       c.lattice.camera_mode = planner::CameraMode::kFixedForward;
+      break;
+    case Method::kOursTour:
+      c.nbv_strategy = planner::NbvPolicy::kTour;
       break;
   }
   return c;
@@ -189,7 +206,8 @@ std::string BenchUsage() {
          "  --no-default-world    leave out the bookstore of ../shared (run when present)\n"
          "runs:\n"
          "  --methods a,b,...     of ours, occupancy_only, semantic_only, nearest_frontier,\n"
-         "                        dijkstra, fixed_forward (default all)\n"
+         "                        dijkstra, fixed_forward (default all); also ours_tour\n"
+         "                        (ours with the planner's nbv_strategy tour), named only\n"
          "  --max-sim-time S      a run ends when the planner is done or at S (1800)\n"
          "  --sample-period S     one metrics row per S simulated seconds (5)\n"
          "  --camera-rate HZ      RGB-D frames fused per simulated second (10)\n"

@@ -33,6 +33,24 @@ bool ObjectiveFromName(const std::string& name, Objective* o) {
   return false;
 }
 
+const char* NbvPolicyName(NbvPolicy p) {
+  switch (p) {
+    case NbvPolicy::kGreedy: return "greedy";
+    case NbvPolicy::kTour: return "tour";
+  }
+  return "?";
+}
+
+bool NbvPolicyFromName(const std::string& name, NbvPolicy* p) {
+  for (NbvPolicy c : {NbvPolicy::kGreedy, NbvPolicy::kTour}) {
+    if (name == NbvPolicyName(c)) {
+      *p = c;
+      return true;
+    }
+  }
+  return false;
+}
+
 const char* PlannerStateName(PlannerState s) {
   switch (s) {
     case PlannerState::kWaiting: return "waiting";
@@ -51,6 +69,7 @@ Status ExplorationConfig::validate() const {
   if (Status s = vsf.validate(); !s.ok()) return s;
   if (Status s = safety.validate(); !s.ok()) return s;
   if (Status s = nbv.validate(); !s.ok()) return s;
+  if (Status s = tour.validate(); !s.ok()) return s;
   if (Status s = lattice.validate(); !s.ok()) return s;
   if (Status s = follower.validate(); !s.ok()) return s;
   if (lattice.azimuth_bins != vsf.azimuth_bins) {

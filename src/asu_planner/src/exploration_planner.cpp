@@ -56,7 +56,8 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config)
       field_(VsfFor(config)),
       selector_(NbvFor(config)),
       lattice_(LatticeFor(config)),
-      follower_(FollowerFor(config)) {
+      follower_(FollowerFor(config)),
+      tour_planner_(config.tour) {
   assert(config.validate().ok());
   config_.weights = WeightsFor(config);
 }
@@ -106,6 +107,7 @@ void ExplorationPlanner::rebuildSafety() {
   }
   safety_ = SafetyMap(std::move(grid), config_.safety);
   safety_changed_ = true;
+  ++safety_version_;
 }
 
 void ExplorationPlanner::setState(PlannerState s, const std::string& reason,
@@ -246,6 +248,20 @@ bool ExplorationPlanner::gainsDiminished(double max_gain, double now_s) {
   return config_.low_gain_fraction > 0.0 && now_s - valuable_view_s_ >= config_.stall_window_s;
 }
 
+ViewCandidate ExplorationPlanner::tourTarget(const std::vector<ViewCandidate>& per_position,
+                                             const ViewCandidate& greedy) {
+  std::vector<ViewCluster> clusters =
+      ClusterViews(per_position, field_, config_.tour, config_.nbv.min_view_score);
+  const TourPlan plan = tour_planner_.plan(clusters, safety_, safety_version_, travel_);
+  status_.tour_clusters = static_cast<unsigned>(clusters.size());
+  status_.tour_length_m = plan.length_m;
+  status_.tour_unreachable_arcs = static_cast<unsigned>(plan.unreachable_arcs);
+  status_.tour_dijkstra_runs = static_cast<unsigned>(plan.dijkstra_runs);
+  tour_.clear();
+  for (int i : plan.order) tour_.push_back(std::move(clusters[i]));
+  return tour_.empty() ? greedy : BestScoringMember(tour_.front());
+}
+
 void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s,
                                 PlannerCommand* cmd) {
   ++status_.replans;
@@ -291,10 +307,14 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
              cmd);
     return;
   }
+  const bool tour = config_.nbv_strategy == NbvPolicy::kTour &&
+                    config_.objective != Objective::kNearestFrontier;
+  std::vector<ViewCandidate> per_position;
   for (int attempt = 0; attempt < config_.max_failed_plans; ++attempt) {
     w.restart();
     travel_ = TravelDistanceMap(safety_, robot, config_.lattice.cell_m);
-    const NbvResult nbv = selector_.select(field_, travel_, robot, &safety_);
+    const NbvResult nbv =
+        selector_.select(field_, travel_, robot, &safety_, tour ? &per_position : nullptr);
     t.nbv_ms += w.elapsedMs();
     if (attempt == 0 && gainsDiminished(nbv.max_gain, now_s)) {
       follower_.clear();
@@ -316,8 +336,15 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
       setState(PlannerState::kDone, nbv.reason, cmd);
       return;
     }
-    // The field with the movement term, normalised by its best reachable view.
+    // The field with the movement term, normalised by its best reachable view (also with the
+    // tour, whose target may score less: the A* cost per move stays positive).
     score_max_ = nbv.best->score;
+    ViewCandidate goal = *nbv.best;
+    if (tour) {
+      w.restart();
+      goal = tourTarget(per_position, *nbv.best);
+      t.tour_ms += w.elapsedMs();
+    }
     const ViewScoreFn score = [this](double x_m, double y_m, int bin) {
       const PositionIndex p = field_.positionOf(x_m, y_m);
       return field_.score(field_.gain(p, bin), travel_.distanceM(x_m, y_m));
@@ -325,11 +352,11 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
     w.restart();
     LatticePlan plan;
     const Status s = lattice_.plan(safety_, score, score_max_, robot, camera_azimuth,
-                                   Eigen::Vector2d(nbv.best->x_m, nbv.best->y_m),
-                                   nbv.best->azimuth_rad, &plan);
+                                   Eigen::Vector2d(goal.x_m, goal.y_m), goal.azimuth_rad,
+                                   &plan);
     t.astar_ms += w.elapsedMs();
     if (s.ok()) {
-      target_ = nbv.best;
+      target_ = goal;
       ++status_.nbv_targets;
       failed_plans_ = 0;
       follower_.setPlan(plan, now_s);
@@ -346,7 +373,7 @@ void ExplorationPlanner::replan(const Pose2d& pose, double pan_rad, double now_s
     }
     ++status_.plans_failed;
     ++failed_plans_;
-    selector_.blacklist(Eigen::Vector2d(nbv.best->x_m, nbv.best->y_m));
+    selector_.blacklist(Eigen::Vector2d(goal.x_m, goal.y_m));
   }
   follower_.clear();
   target_.reset();

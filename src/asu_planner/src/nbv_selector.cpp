@@ -142,8 +142,10 @@ bool NbvSelector::isExcluded(const PositionIndex& position, int bin) const {
 }
 
 NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanceMap& travel,
-                              const Eigen::Vector2d& robot_xy_m, const SafetyMap* safety) const {
+                              const Eigen::Vector2d& robot_xy_m, const SafetyMap* safety,
+                              std::vector<ViewCandidate>* per_position) const {
   NbvResult result;
+  if (per_position) per_position->clear();
   const std::vector<PositionIndex> positions = field.positions();  // sorted (y, x)
   if (positions.empty()) {
     result.reason = "no safe view";
@@ -173,17 +175,26 @@ NbvResult NbvSelector::select(const ViewScoringField& field, const TravelDistanc
       continue;
     }
     result.views_considered += bins;
+    int position_best = -1;
+    double position_gain = 0.0;
     for (int b = 0; b < bins; ++b) {
       if (!excluded_.empty() && isExcluded(p, b)) continue;
       const double g = field.gain(p, b);
       result.max_gain = std::max(result.max_gain, g);
       if (!field_strategy) continue;
+      if (position_best < 0 || g > position_gain) position_best = b, position_gain = g;
       const double s = field.score(g, d);
       if (!best || s > best->score || (s == best->score && d < best->travel_distance_m)) {
         best = MakeCandidate(field, p, b, s, d);
       }
     }
-    if (field_strategy) continue;
+    if (field_strategy) {
+      if (per_position && position_best >= 0) {
+        per_position->push_back(
+            MakeCandidate(field, p, position_best, field.score(position_gain, d), d));
+      }
+      continue;
+    }
     ViewCandidate c;
     c.position = p;
     c.travel_distance_m = d;

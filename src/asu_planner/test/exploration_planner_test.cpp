@@ -293,6 +293,42 @@ TEST(ExplorationPlanner, BoxedInRobotIsStuckOrDoneWithAReasonNeverSpinning) {
   EXPECT_FALSE(p.status().reason.empty());
 }
 
+TEST(ExplorationPlanner, TourStrategyTargetsTheBestViewOfTheTourFirstCluster) {
+  for (NbvPolicy policy : {NbvPolicy::kGreedy, NbvPolicy::kTour}) {
+    ExplorationConfig config;
+    config.initial_scan_rad = 0.0;
+    config.nbv_strategy = policy;
+    ExplorationPlanner p(config);
+    FeedRoom(&p, 0.0);
+    Pose2d pose{1.0, 1.0, 0.0};
+    const PlannerCommand c = p.replanNow(pose, 0.0, 0.1);
+    ASSERT_TRUE(c.new_plan) << p.status().reason;
+    ASSERT_TRUE(p.target());
+    const StageTimes& t = p.status().stages;
+    EXPECT_DOUBLE_EQ(t.totalMs(), t.vsf_ms + t.nbv_ms + t.tour_ms + t.astar_ms);
+    if (policy == NbvPolicy::kGreedy) {
+      EXPECT_TRUE(p.tour().empty());
+      EXPECT_EQ(p.status().tour_clusters, 0u);
+      EXPECT_EQ(t.tour_ms, 0.0);
+      continue;
+    }
+    ASSERT_FALSE(p.tour().empty());
+    EXPECT_EQ(p.status().tour_clusters, p.tour().size());
+    EXPECT_GT(p.status().tour_length_m, 0.0);
+    EXPECT_EQ(p.status().tour_unreachable_arcs, 0u);
+    const ViewCandidate& first = BestScoringMember(p.tour().front());
+    EXPECT_TRUE(p.target()->position == first.position);
+    EXPECT_EQ(p.target()->bin, first.bin);
+    // The frontier lies along x = 4.5 m: the tour's views look at it.
+    for (const ViewCluster& cluster : p.tour()) EXPECT_GT(cluster.best.gain, 0.0);
+    // Driving on with the tour: targets are reached and the tour is planned again.
+    double pan = 0.0;
+    const DriveResult r = Drive(&p, &pose, &pan, 0.2, 30.0);
+    EXPECT_GE(p.status().nbv_targets, 2u);
+    EXPECT_LE(r.max_v, config.lattice.max_linear_speed_mps + 1e-9);
+  }
+}
+
 TEST(ExplorationConfig, ValidateNamesTheField) {
   ExplorationConfig c;
   EXPECT_TRUE(c.validate().ok());
@@ -310,6 +346,14 @@ TEST(ExplorationConfig, ValidateNamesTheField) {
   EXPECT_TRUE(ObjectiveFromName("nearest_frontier", &o));
   EXPECT_EQ(o, Objective::kNearestFrontier);
   EXPECT_FALSE(ObjectiveFromName("curiosity", &o));
+  NbvPolicy policy;
+  EXPECT_TRUE(NbvPolicyFromName("tour", &policy));
+  EXPECT_EQ(policy, NbvPolicy::kTour);
+  EXPECT_STREQ(NbvPolicyName(NbvPolicy::kGreedy), "greedy");
+  EXPECT_FALSE(NbvPolicyFromName("tsp", &policy));
+  c = ExplorationConfig();
+  c.tour.gain_fraction = -1.0;
+  EXPECT_NE(c.validate().message().find("TourConfig.gain_fraction"), std::string::npos);
 }
 
 }  // namespace

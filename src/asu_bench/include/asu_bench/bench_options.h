@@ -14,8 +14,11 @@
 namespace asu::bench {
 
 // Ours (combined entropy, field-guided path, pan camera) and the baselines, each changing one thing.
-enum class Method { kOurs, kOccupancyOnly, kSemanticOnly, kNearestFrontier, kDijkstra, kFixedForward };
-const std::vector<Method>& AllMethods();  // in report order
+// kOursTour (ours_tour): ours with the planner's nbv_strategy tour (issue #21); only when named in
+// --methods, not in AllMethods, so that the default sweep stays as it was.
+enum class Method { kOurs, kOccupancyOnly, kSemanticOnly, kNearestFrontier, kDijkstra, kFixedForward,
+                    kOursTour };
+const std::vector<Method>& AllMethods();  // in report order (without the opt-in ours_tour)
 const char* MethodName(Method m);         // ours, occupancy_only, ..., fixed_forward
 bool MethodFromName(const std::string& name, Method* m);
 // `ours` with the one change the method makes (objective, path mode or camera mode).

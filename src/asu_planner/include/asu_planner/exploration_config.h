@@ -10,6 +10,7 @@
 #include "asu_planner/nbv_selector.h"
 #include "asu_planner/path_follower.h"
 #include "asu_planner/safety_map.h"
+#include "asu_planner/view_clusters.h"
 #include "asu_planner/view_scoring_field.h"
 
 namespace asu::planner {
@@ -21,6 +22,13 @@ enum class Objective { kCombined, kOccupancyOnly, kSemanticOnly, kNearestFrontie
 const char* ObjectiveName(Objective o);
 bool ObjectiveFromName(const std::string& name, Objective* o);
 
+// How the field's objective picks the next target (issue #21): greedy, the argmax of F = G L
+// (the paper's NBV), or tour, the best-scoring view of the first cluster of a tour over the
+// high-gain view clusters from the robot (tour_planner.h). nearest_frontier ignores it.
+enum class NbvPolicy { kGreedy, kTour };
+const char* NbvPolicyName(NbvPolicy p);
+bool NbvPolicyFromName(const std::string& name, NbvPolicy* p);
+
 enum class PlannerState { kWaiting, kInitialScan, kPlanning, kMoving, kRecovering, kDone, kStuck };
 const char* PlannerStateName(PlannerState s);
 
@@ -30,6 +38,8 @@ struct ExplorationConfig {
   VsfConfig vsf;
   SafetyConfig safety;
   NbvConfig nbv;
+  NbvPolicy nbv_strategy = NbvPolicy::kGreedy;  // greedy stays the default until the sweep says
+  TourConfig tour;                              // nbv_strategy tour
   LatticeConfig lattice;
   FollowerConfig follower;
   double initial_scan_rad = 6.2832;      // camera turn of the initial scan (0 = none)

@@ -30,6 +30,7 @@
 #include "asu_planner/path_follower.h"
 #include "asu_planner/safety_map.h"
 #include "asu_planner/semantic_info.h"
+#include "asu_planner/tour_planner.h"
 #include "asu_planner/travel_distance.h"
 #include "asu_planner/view_scoring_field.h"
 
@@ -39,8 +40,9 @@ struct StageTimes {
   double entropy_ms = 0.0;  // information grid updates since the last plan
   double vsf_ms = 0.0;
   double nbv_ms = 0.0;      // travel distances + selection
+  double tour_ms = 0.0;     // nbv_strategy tour: clusters, their travel distances, the tour
   double astar_ms = 0.0;
-  double totalMs() const { return vsf_ms + nbv_ms + astar_ms; }  // one replanning
+  double totalMs() const { return vsf_ms + nbv_ms + tour_ms + astar_ms; }  // one replanning
 };
 
 struct PlannerStatusReport {
@@ -54,6 +56,10 @@ struct PlannerStatusReport {
   StageTimes stages;   // of the last replanning
   unsigned nbv_targets = 0, nbv_reached = 0, plans_failed = 0, recoveries = 0;
   unsigned replans = 0;  // replannings so far (each sets stages)
+  // nbv_strategy tour, at the last replanning: clusters in the tour, its length from the robot
+  // (finite arcs) and its arcs without a path; lattice Dijkstra runs (rows not in the cache).
+  unsigned tour_clusters = 0, tour_unreachable_arcs = 0, tour_dijkstra_runs = 0;
+  double tour_length_m = 0.0;
   VsfUpdateStats vsf;
 };
 
@@ -100,6 +106,8 @@ class ExplorationPlanner {
   const NbvSelector& selector() const { return selector_; }
   const ExplorationConfig& config() const { return config_; }
   double fieldScoreMax() const { return score_max_; }
+  // nbv_strategy tour: the clusters of the last replanning in tour order (empty otherwise).
+  const std::vector<ViewCluster>& tour() const { return tour_; }
 
  private:
   void setState(PlannerState s, const std::string& reason, PlannerCommand* cmd);
@@ -109,6 +117,10 @@ class ExplorationPlanner {
   // low_gain_fraction of the run's peak for stall_window_s.
   bool gainsDiminished(double max_gain, double now_s);
   void updateTotals();
+  // The tour's target: the best-scoring view of the tour's first cluster; greedy when there is
+  // no cluster.
+  ViewCandidate tourTarget(const std::vector<ViewCandidate>& per_position,
+                           const ViewCandidate& greedy);
 
   ExplorationConfig config_;
   InfoGrid info_;
@@ -124,6 +136,9 @@ class ExplorationPlanner {
   LatticePlanner lattice_;
   PathFollower follower_;
   TravelDistanceMap travel_;
+  TourPlanner tour_planner_;
+  std::vector<ViewCluster> tour_;
+  std::uint64_t safety_version_ = 0;  // counts 2-D maps (the tour's distance cache)
   PlannerStatusReport status_;
   std::optional<ViewCandidate> target_;
   double score_max_ = 0.0;

@@ -64,9 +64,12 @@ class NbvSelector {
  public:
   explicit NbvSelector(const NbvConfig& config);
   // safety: the 2-D map the frontier cells come from (nearest_frontier needs it; the field
-  // strategy ignores it).
+  // strategy ignores it). per_position (field strategy): also every position considered, at its
+  // best view not taken yet (the highest gain, ties: the lower bin; score with its travel
+  // distance), in (y, x) order: what the tour clusters (view_clusters.h).
   NbvResult select(const ViewScoringField& field, const TravelDistanceMap& travel,
-                   const Eigen::Vector2d& robot_xy_m, const SafetyMap* safety = nullptr) const;
+                   const Eigen::Vector2d& robot_xy_m, const SafetyMap* safety = nullptr,
+                   std::vector<ViewCandidate>* per_position = nullptr) const;
   void blacklist(const Eigen::Vector2d& xy_m);
   // Excludes one view (position and bin) from later selections: a view the robot has reached
   // was taken; choosing it again would repeat the same observation (and could loop forever

@@ -36,6 +36,7 @@ void PlannerDiagnostics::produce(diagnostic_updater::DiagnosticStatusWrapper& st
   stat.add("latency_ms/entropy", report_.stages.entropy_ms);
   stat.add("latency_ms/vsf", report_.stages.vsf_ms);
   stat.add("latency_ms/nbv", report_.stages.nbv_ms);
+  stat.add("latency_ms/tour", report_.stages.tour_ms);
   stat.add("latency_ms/astar", report_.stages.astar_ms);
   for (int i = 0; i < static_cast<int>(PlannerProblem::kCount); ++i) {
     stat.add(PlannerProblemKey(static_cast<PlannerProblem>(i)), problems_[i]);
@@ -48,6 +49,10 @@ void PlannerDiagnostics::produce(diagnostic_updater::DiagnosticStatusWrapper& st
   stat.add("known_voxels", report_.known_voxels);
   stat.add("best_reachable_view_gain_nats", report_.max_view_gain_nats);
   stat.add("peak_view_gain_nats", report_.peak_view_gain_nats);
+  // nbv_strategy tour (zero with greedy): the last replanning's tour.
+  stat.add("tour_clusters", report_.tour_clusters);
+  stat.add("tour_length_m", report_.tour_length_m);
+  stat.add("tour_unreachable_arcs", report_.tour_unreachable_arcs);
   const std::uint64_t problems = std::accumulate(problems_.begin(), problems_.end(), std::uint64_t{0});
   using W = diagnostic_updater::DiagnosticStatusWrapper;
   if (report_.state == PlannerState::kStuck) {

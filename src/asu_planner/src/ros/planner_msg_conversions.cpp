@@ -68,8 +68,9 @@ void ToStatusMsg(const PlannerStatusReport& r, asu_msgs::PlannerStatus* msg) {
   msg->reason = r.reason;
   msg->total_entropy_nats = r.total_information_nats;
   msg->coverage_fraction = r.coverage_fraction;
-  msg->stage_names = {"entropy", "vsf", "nbv", "astar"};
-  msg->stage_ms = {r.stages.entropy_ms, r.stages.vsf_ms, r.stages.nbv_ms, r.stages.astar_ms};
+  msg->stage_names = {"entropy", "vsf", "nbv", "tour", "astar"};
+  msg->stage_ms = {r.stages.entropy_ms, r.stages.vsf_ms, r.stages.nbv_ms, r.stages.tour_ms,
+                   r.stages.astar_ms};
   msg->nbv_targets = r.nbv_targets;
   msg->nbv_reached = r.nbv_reached;
 }

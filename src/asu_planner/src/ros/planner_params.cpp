@@ -55,6 +55,9 @@ Status LoadPlannerNodeParams(const ros::NodeHandle& nh, PlannerNodeParams* p) {
       ReadParam(nh, "frontier_reach_m", &c.nbv.frontier_reach_m, &e) &&
       ReadParam(nh, "blacklist_radius_m", &c.nbv.blacklist_radius_m, &e) &&
       ReadParam(nh, "min_goal_distance_m", &c.nbv.min_goal_distance_m, &e) &&
+      ReadParam(nh, "tour_region_m", &c.tour.region_m, &e) &&
+      ReadParam(nh, "tour_gain_fraction", &c.tour.gain_fraction, &e) &&
+      ReadParam(nh, "tour_max_clusters", &c.tour.max_clusters, &e) &&
       ReadParam(nh, "lattice_cell_m", &c.lattice.cell_m, &e) &&
       ReadParam(nh, "eta", &c.lattice.eta, &e) &&
       ReadParam(nh, "field_weight", &c.lattice.field_weight, &e) &&
@@ -94,6 +97,10 @@ Status LoadPlannerNodeParams(const ros::NodeHandle& nh, PlannerNodeParams* p) {
       !s.ok()) {
     return s;
   }
+  if (Status s = ReadEnum(nh, "nbv_strategy", "greedy, tour", &NbvPolicyFromName, &c.nbv_strategy);
+      !s.ok()) {
+    return s;
+  }
   if (Status s = ReadEnum(nh, "path", "field_guided, dijkstra", &PathModeFromName, &c.lattice.path_mode);
       !s.ok()) {
     return s;
@@ -113,6 +120,15 @@ Status LoadPlannerNodeParams(const ros::NodeHandle& nh, PlannerNodeParams* p) {
   }
   if (!(c.lattice.cell_m >= 0.05 && c.lattice.cell_m <= c.vsf.cell_m)) {
     return Status::Error("parameter ~lattice_cell_m must be in [0.05 m, ~vsf_cell_m]");
+  }
+  if (!(c.tour.region_m > 0.0 && c.tour.region_m <= 20.0)) {
+    return Status::Error("parameter ~tour_region_m must be in (0, 20] m");
+  }
+  if (!(c.tour.gain_fraction >= 0.0 && c.tour.gain_fraction <= 1.0)) {
+    return Status::Error("parameter ~tour_gain_fraction must be in [0, 1]");
+  }
+  if (c.tour.max_clusters < 1 || c.tour.max_clusters > 200) {
+    return Status::Error("parameter ~tour_max_clusters must be in [1, 200]");
   }
   c.lattice.azimuth_bins = c.vsf.azimuth_bins;
   c.follower.camera_mode = c.lattice.camera_mode;
