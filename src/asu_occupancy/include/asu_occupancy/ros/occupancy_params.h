@@ -19,7 +19,9 @@ struct OccupancyNodeParams {
   double octomap_publish_rate_hz = 0.5;  // octomap_binary; 0 = only on request (save_octomap)
   double tf_timeout_s = 0.1;             // wait for map <- camera at the frame's stamp
   double max_frame_age_s = 1.0;          // older frames are dropped as stale; 0 = no limit
-  int queue_size = 5;                    // per input topic
+  // Per input topic: a second of frames at 30 Hz (as ~max_frame_age_s), so a busy moment (a
+  // semantic update on the other core) delays frames instead of losing them unseen in the queue.
+  int queue_size = 30;
 };
 
 Status LoadOccupancyNodeParams(const ros::NodeHandle& nh_private, OccupancyNodeParams* params);
