@@ -219,6 +219,40 @@ TEST(NbvSelector, ExcludedViewsAreNotChosenAgain) {
   EXPECT_LE(second.best->score, first.best->score);
 }
 
+TEST(NbvSelector, PerPositionGivesEachConsideredPositionAtItsBestViewNotTaken) {
+  Strip s(MovementForm::kMultiply);
+  const ViewScoringField f = s.field();
+  const TravelDistanceMap travel = s.travel();
+  NbvConfig config;
+  config.min_view_score = 0.01;
+  NbvSelector selector(config);
+  const NbvResult first = selector.select(f, travel, s.robot);
+  ASSERT_TRUE(first.best);
+  selector.excludeView(first.best->position, first.best->bin);
+  std::vector<ViewCandidate> per_position;
+  const NbvResult r = selector.select(f, travel, s.robot, nullptr, &per_position);
+  ASSERT_TRUE(r.best);
+  EXPECT_EQ(per_position.size(), f.positions().size());
+  double best_score = 0.0;
+  for (const ViewCandidate& c : per_position) {
+    for (int b = 0; b < 36; ++b) {
+      if (selector.isExcluded(c.position, b)) {
+        EXPECT_NE(b, c.bin);
+        continue;
+      }
+      EXPECT_LE(f.gain(c.position, b), c.gain);
+    }
+    EXPECT_DOUBLE_EQ(c.gain, f.gain(c.position, c.bin));
+    EXPECT_DOUBLE_EQ(c.score, f.score(c.gain, travel.distanceM(c.x_m, c.y_m)));
+    best_score = std::max(best_score, c.score);
+  }
+  EXPECT_DOUBLE_EQ(best_score, r.best->score);  // the greedy NBV is among them
+  // Without the output: the same selection.
+  const NbvResult plain = selector.select(f, travel, s.robot);
+  EXPECT_TRUE(plain.best->position == r.best->position);
+  EXPECT_EQ(plain.best->bin, r.best->bin);
+}
+
 // The largest gain over the views the robot can reach that have not been taken.
 double BestReachableGain(const ViewScoringField& field, const TravelDistanceMap& travel,
                          const NbvSelector& selector) {
