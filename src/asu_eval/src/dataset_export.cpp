@@ -68,6 +68,9 @@ Status DatasetExportConfig::validate() const {
   }
   if (Status s = noise.validate(); !s.ok()) return Status::Error("noise: " + s.message());
   if (Status s = pose_error.validate(); !s.ok()) return Status::Error("pose_error: " + s.message());
+  if (Status s = camera_motion.validate(); !s.ok()) {
+    return Status::Error("camera_motion: " + s.message());
+  }
   return Status::Ok();
 }
 
@@ -331,6 +334,7 @@ Status ExportWithLibrary(const DatasetExportConfig& config, std::uint32_t seed,
   sim::Renderer renderer(scene, sim::RendererConfigFor(render_config));
   const std::unique_ptr<sim::KinectSensor> kinect = sim::MakeKinectSensor(render_config);
   PoseErrorModel pose_error(config.pose_error, DatasetPoseErrorSeed(seed));
+  CameraMotion camera_motion(config.camera_motion, seed);
   const fusion::TsdfConfig tsdf_config;
   fusion::TsdfVolume volume(tsdf_config);
   fusion::TsdfIntegrator integrator;
@@ -340,7 +344,7 @@ Status ExportWithLibrary(const DatasetExportConfig& config, std::uint32_t seed,
   sim::RenderedFrame frame;
   std::size_t next = 0;
   for (int i = 0; i < missing.back(); ++i) {
-    const Isometry3d& T_map_optical = poses[i].T_map_optical;
+    const Isometry3d T_map_optical = camera_motion.next(poses[i].T_map_optical);
     if (!T_map_optical.matrix().allFinite()) {
       return SeedError(seed, "frame " + std::to_string(i) + ": non-finite camera pose");
     }

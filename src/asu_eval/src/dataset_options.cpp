@@ -13,6 +13,7 @@ constexpr char kUsage[] =
     "                            [--area-min-m2 60] [--area-max-m2 250] [--step-m 0.1]\n"
     "                            [--clearance-m 0.15] [--sensor kinect_v1]\n"
     "                            [--pose-error-m 0.02] [--pose-error-deg 0.5]\n"
+    "                            [--camera-motion survey|handheld]\n"
     "                            [--house-style varied] [--model-library DIR\n"
     "                            [--library-models G,...] [--library-exclude G,...]\n"
     "                            [--library-fraction 0.5]]\n"
@@ -29,6 +30,9 @@ constexpr char kUsage[] =
     "  --pose-error-m S / --pose-error-deg S: the drifting localisation error of the poses fusion\n"
     "  is given (frames are rendered at the true pose): sigma S of x and y (z: S/4), sigma S of\n"
     "  yaw (roll, pitch: 0.3 S); 0 and 0 fuse at the true pose.\n"
+    "  --camera-motion: survey (the robot's level camera, default) or handheld (the same path,\n"
+    "  the camera looking down 20 deg on average (-10..45), its height varying by -0.5..+0.45 m,\n"
+    "  a little roll: the views of a person's recording, walls often seen without their top).\n"
     "  --house-style: classic (the benchmark houses) or varied (wider colours, textures, room\n"
     "  shapes and furniture proportions). --model-library DIR: Gazebo model folders (e.g.\n"
     "  ../shared/models/pal_furniture) swapped in for --library-fraction of the furniture\n"
@@ -168,6 +172,10 @@ Status ParseDatasetToolArgs(const std::vector<std::string>& args, DatasetToolOpt
       if (!ParseDouble(value, &x)) return Bad(key, not_a_number);
       config.pose_error.yaw_sigma_deg = x;
       config.pose_error.roll_pitch_sigma_deg = 0.3 * x;
+    } else if (key == "--camera-motion") {
+      if (value != "survey" && value != "handheld")
+        return Bad(key, "expected survey or handheld, got '" + value + "'");
+      config.camera_motion.handheld = value == "handheld";
     } else if (key == "--house-style") {
       if (!sim::HouseStyleFromName(value, &config.house_style))
         return Bad(key, "expected classic or varied, got '" + value + "'");

@@ -53,12 +53,29 @@ nlohmann::json ModelLibrarySettingsJson(const sim::ModelLibrary* library, double
 
 // The export before these settings were recorded: gaussian noise of 0.03 m, fusion at the truth,
 // classic houses without a library.
+nlohmann::json CameraMotionSettingsJson(const CameraMotionConfig& c) {
+  if (!c.handheld) return nullptr;
+  return {{"model", CameraMotionName(c)},
+          {"pitch_mean_deg", c.pitch_mean_deg},
+          {"pitch_sigma_deg", c.pitch_sigma_deg},
+          {"pitch_min_deg", c.pitch_min_deg},
+          {"pitch_max_deg", c.pitch_max_deg},
+          {"roll_sigma_deg", c.roll_sigma_deg},
+          {"roll_max_deg", c.roll_max_deg},
+          {"height_mean_m", c.height_mean_m},
+          {"height_sigma_m", c.height_sigma_m},
+          {"height_min_m", c.height_min_m},
+          {"height_max_m", c.height_max_m},
+          {"correlation_frames", c.correlation_frames}};
+}
+
 nlohmann::json LegacyDatasetSettings() {
   sim::DepthNoiseConfig gaussian;
   gaussian.model = sim::DepthNoiseModel::kGaussian;
   gaussian.sigma_m = 0.03;
   return {{"depth_sensor", DepthSensorSettingsJson(gaussian)},
           {"pose_error", nullptr},
+          {"camera_motion", nullptr},
           {"house_style", "classic"},
           {"model_library", nullptr}};
 }
@@ -74,6 +91,7 @@ nlohmann::json DatasetSettingsJson(const DatasetExportConfig& config, std::uint3
           {"survey_clearance_m", config.survey_clearance_m},
           {"depth_sensor", DepthSensorSettingsJson(config.noise)},
           {"pose_error", PoseErrorSettingsJson(config.pose_error)},
+          {"camera_motion", CameraMotionSettingsJson(config.camera_motion)},
           {"house_style", sim::HouseStyleName(config.house_style)},
           {"model_library", ModelLibrarySettingsJson(config.model_library.get(),
                                                      config.library_fraction)}};

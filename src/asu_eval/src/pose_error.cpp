@@ -57,18 +57,19 @@ PoseErrorModel::PoseErrorModel(const PoseErrorConfig& config, std::uint64_t seed
              config.roll_pitch_sigma_deg * kDegToRad,
              config.roll_pitch_sigma_deg * kDegToRad,
              config.yaw_sigma_deg * kDegToRad},
-      rng_(SplitMix64(&seed)) {}
+      normal_(seed) {}
 
-// Box-Muller on two 53-bit uniforms; the pair's second value is kept for the next call.
-double PoseErrorModel::standardNormal() {
+SeededNormal::SeededNormal(std::uint64_t seed) : rng_(SplitMix64(&seed)) {}
+
+double SeededNormal::next() {
   if (has_spare_) {
     has_spare_ = false;
-    return spare_normal_;
+    return spare_;
   }
   const double u1 = (static_cast<double>(SplitMix64(&rng_) >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
   const double u2 = static_cast<double>(SplitMix64(&rng_) >> 11) * 0x1.0p-53;          // [0, 1)
   const double r = std::sqrt(-2.0 * std::log(u1));
-  spare_normal_ = r * std::sin(2.0 * M_PI * u2);
+  spare_ = r * std::sin(2.0 * M_PI * u2);
   has_spare_ = true;
   return r * std::cos(2.0 * M_PI * u2);
 }
@@ -78,7 +79,7 @@ Isometry3d PoseErrorModel::next(const Isometry3d& T_map_camera) {
   const double a = std::exp(-1.0 / config_.correlation_frames);
   const double innovation = started_ ? std::sqrt(1.0 - a * a) : 1.0;
   for (int c = 0; c < 6; ++c) {
-    const double n = standardNormal();  // drawn for every component: a fixed stream per frame
+    const double n = normal_.next();  // drawn for every component: a fixed stream per frame
     const double e = (started_ ? a * state_[c] : 0.0) + innovation * sigma_[c] * n;
     const double bound = config_.bound_sigmas * sigma_[c];
     state_[c] = std::clamp(e, -bound, bound);

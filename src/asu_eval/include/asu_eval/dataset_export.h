@@ -27,6 +27,7 @@
 #include "asu_core/status.h"
 #include "asu_fusion/tsdf_volume.h"
 #include "asu_eval/label_targets.h"
+#include "asu_eval/camera_motion.h"
 #include "asu_eval/pose_error.h"
 #include "asu_sim/depth_noise.h"
 #include "asu_sim/house_generator.h"
@@ -63,6 +64,10 @@ struct DatasetExportConfig {
   // The pose fusion is given: the true pose plus this drifting error (disabled when every sigma
   // is 0); the frames are rendered at the true pose.
   PoseErrorConfig pose_error;
+  // The camera: the survey robot's as it is, or turned into a hand-held camera's
+  // (camera_motion.h: looking down, varying height, a little roll). meta.json records it;
+  // snapshots from before count as the survey's.
+  CameraMotionConfig camera_motion;
   // The houses: their style, and furniture from a library of Gazebo model folders
   // (asu_sim/model_library_loader.h) swapped in for library_fraction of the pieces of the
   // classes it has. meta.json records the style and the names of the models loaded; snapshots

@@ -22,6 +22,8 @@ nlohmann::json DepthSensorSettingsJson(const sim::DepthNoiseConfig& noise);
 // null when disabled, else every field of the config.
 nlohmann::json PoseErrorSettingsJson(const PoseErrorConfig& config);
 
+// null for the survey's camera, else every field of the hand-held motion.
+nlohmann::json CameraMotionSettingsJson(const CameraMotionConfig& config);
 // null without a library (or with fraction 0: the houses are those without), else
 // {"fraction": f, "models": {name: class, ...}} (names sorted).
 nlohmann::json ModelLibrarySettingsJson(const sim::ModelLibrary* library, double fraction);

@@ -15,6 +15,19 @@
 
 namespace asu::semantic {
 
+// Standard normal numbers from a seed (splitmix64, Box-Muller on two 53-bit uniforms, the
+// pair's second value kept for the next call): fully specified, unlike the std:: distributions.
+class SeededNormal {
+ public:
+  explicit SeededNormal(std::uint64_t seed);
+  double next();
+
+ private:
+  std::uint64_t rng_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
 struct PoseErrorConfig {
   double translation_sigma_m = 0.02;  // x and y (map frame)
   double vertical_sigma_m = 0.005;    // z
@@ -44,13 +57,10 @@ class PoseErrorModel {
   const PoseOffset& offset() const { return offset_; }
 
  private:
-  double standardNormal();
   PoseErrorConfig config_;
   std::array<double, 6> sigma_;  // x, y, z (m), roll, pitch, yaw (rad)
   std::array<double, 6> state_{};
-  std::uint64_t rng_;
-  double spare_normal_ = 0.0;
-  bool has_spare_ = false;
+  SeededNormal normal_;
   bool started_ = false;
   PoseOffset offset_;
 };
