@@ -18,6 +18,24 @@ nlohmann::json Scores(const ConfusionMatrix& cm) {
           {"per_class_iou", ClassIouJson(cm)}};
 }
 
+// Per cell of the 160 x 120 grid the class histogram of its pixels' ground truth (0 = nothing
+// seen counts as unlabeled).
+Status OracleProbabilities(const sim::RenderedFrame& frame, std::vector<float>* prob) {
+  const int f = frame.width_px / kImageWidthPx;
+  if (f < 1 || frame.width_px != f * kImageWidthPx || frame.height_px != f * kImageHeightPx ||
+      frame.class_id.size() != static_cast<std::size_t>(frame.width_px) * frame.height_px) {
+    return Status::Error("oracle: the class image is not a multiple of 160x120");
+  }
+  prob->assign(static_cast<std::size_t>(kImageCells) * kNumClasses, 0.0f);
+  const float w = 1.0f / (f * f);
+  for (int v = 0; v < frame.height_px; ++v)
+    for (int u = 0; u < frame.width_px; ++u) {
+      const int c = std::min<int>(frame.class_id[v * frame.width_px + u], kNumClasses - 1);
+      (*prob)[((u / f) + kImageWidthPx * (v / f)) * kNumClasses + c] += w;
+    }
+  return Status::Ok();
+}
+
 ClassId Argmax(const float* p) {
   return static_cast<ClassId>(std::max_element(p, p + kNumClasses) - p);
 }
@@ -116,8 +134,13 @@ Status SceneImageFusion::addFrame(int i, const sim::RenderedFrame& frame,
   if (i % setup_.every != 0) return Status::Ok();
   const std::string where = "image frame " + std::to_string(i) + ": ";
   Stopwatch iw;
-  if (Status s = setup_.model->infer(frame.rgb.data(), frame.width_px, frame.height_px, &prob_);
-      !s.ok()) {
+  if (setup_.oracle) {
+    if (Status s = OracleProbabilities(frame, &prob_); !s.ok()) {
+      return Status::Error(where + s.message());
+    }
+  } else if (Status s =
+                 setup_.model->infer(frame.rgb.data(), frame.width_px, frame.height_px, &prob_);
+             !s.ok()) {
     return Status::Error(where + s.message());
   }
   costs_.image_ms.push_back(iw.elapsedMs());

@@ -8,6 +8,8 @@
 
 namespace asu::semantic {
 
+const char kImageOracle[] = "oracle";
+
 const char kBenchUsage[] =
     "usage: asu_semantic_bench [--seeds A-B[,C,...]] [--frames 1500] [--update-every 15]\n"
     "                          [--model FILE.onnx] [--threads 2] [--window-pairs 2]\n"
@@ -17,14 +19,15 @@ const char kBenchUsage[] =
     "                          [--world-frames 1500 (alias --bookstore-frames)]\n"
     "                          [--sensor gaussian|kinect_v1|kinect|none (every survey's depth)]\n"
     "                          [--model-library DIR --heldout-models NAME,NAME,...]\n"
-    "                          [--image-model FILE.onnx [--image-every 5]\n"
+    "                          [--image-model FILE.onnx|oracle [--image-every 5]\n"
     "                           [--image-weights 0,0.5,1,2] [--image-pooling mean|max]]\n"
     "  --world may be repeated: each world is surveyed, labelled once and scored (JSON\n"
     "  \"worlds\", keyed by the file's base name). --model-library/--heldout-models: the test\n"
     "  houses again, furnished from the library restricted to those models (the held-out-model\n"
     "  split). --image-model: the 2-D path of issue #19 (every --image-every-th frame through\n"
     "  the image network, pooled into the voxels, combined with the 3-D labels per weight; JSON\n"
-    "  \"image_fusion\" beside the 3-D figures, which it leaves unchanged).\n"
+    "  \"image_fusion\" beside the 3-D figures, which it leaves unchanged); oracle: the\n"
+    "  renderer's ground-truth class image instead of a network (the path's upper bound).\n"
     "  Seeds default to the \"test\" split of training/splits.json. Exit 0 ok, 1 a run failed,\n"
     "  2 bad arguments.\n";
 
@@ -207,7 +210,7 @@ Status ParseBenchOptions(int argc, const char* const* argv, BenchOptions* o) {
       s = ParseNameList(key, value, &o->heldout_models);
     } else if (key == "--image-model") {
       std::error_code ec;
-      if (!std::filesystem::is_regular_file(value, ec)) {
+      if (value != kImageOracle && !std::filesystem::is_regular_file(value, ec)) {
         s = Status::Error(key + " " + value + ": no such file");
       } else {
         o->image_model_path = value;

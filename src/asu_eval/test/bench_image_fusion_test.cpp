@@ -125,6 +125,28 @@ TEST(BenchImageFusion, WeightZeroIsTheThreeDMapAndTheMapIsUnchanged) {
   EXPECT_EQ(twice.image_ms.size(), 6u);
 }
 
+// With the renderer's class images as the 2-D output, the pooled labels must be right on almost
+// every covered voxel: the back-projection puts each cell's evidence where its surface is.
+TEST(BenchImageFusion, GroundTruthImagesLandOnTheirVoxels) {
+  BenchOptions o;
+  ASSERT_TRUE(Parse({"--image-model", kImageOracle}, &o).ok());
+  DatasetExportConfig dataset;
+  dataset.frames = kFrames;
+  BenchScene bs;
+  ASSERT_TRUE(MakeHouseBenchScene(dataset, 1000, &bs).ok());
+  ImageFusionSetup setup;
+  setup.oracle = true;
+  setup.model_path = kImageOracle;
+  setup.weights = {0.0, 1.0};
+  ScanScore score;
+  ImageFusionFigures f;
+  const Status s = ScoreWholeScan(bs, test::LoadShippedModel(), {}, &score, &setup, &f);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_GT(f.image_only.total(), 1000u);
+  EXPECT_GT(f.image_only.accuracy(), 0.9);
+  EXPECT_GE(f.combined[1].accuracy(), f.combined[0].accuracy());
+}
+
 TEST(BenchImageFusion, WorldEntriesCarryTheFiguresBesideTheThreeDOnes) {
   const fs::path dir =
       fs::path(::testing::TempDir()) / ("bench_image_fusion_" + std::to_string(::getpid()));

@@ -353,7 +353,10 @@ int main(int argc, char** argv) {
   const std::shared_ptr<SemanticModel> model(std::move(loaded));
   ImageFusionSetup image_setup;
   const ImageFusionSetup* image = nullptr;
-  if (!opt.image_model_path.empty()) {
+  if (opt.image_model_path == kImageOracle) {
+    image_setup.oracle = true;
+  }
+  if (!opt.image_model_path.empty() && !image_setup.oracle) {
     ImageModelConfig image_config;
     image_config.path = opt.image_model_path;
     image_config.num_threads = opt.threads;
@@ -363,6 +366,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     image_setup.model = std::move(image_model);
+  }
+  if (!opt.image_model_path.empty()) {
     image_setup.model_path = opt.image_model_path;
     image_setup.every = opt.image_every;
     image_setup.weights = opt.image_weights;

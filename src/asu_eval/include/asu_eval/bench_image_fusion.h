@@ -27,8 +27,11 @@ namespace asu::semantic {
 
 // What the bench was asked for (--image-model, --image-every, --image-weights, --image-pooling).
 struct ImageFusionSetup {
-  std::shared_ptr<ImageModel> model;
+  std::shared_ptr<ImageModel> model;  // null with oracle
   std::string model_path;
+  // The renderer's ground-truth class image instead of the model: per cell the histogram of its
+  // pixels' classes (the image path's upper bound with perfect 2-D labels; evaluation only).
+  bool oracle = false;
   int every = 5;  // run the 2-D model on frames 0, every, 2 * every, ...
   std::vector<double> weights = {0.0, 0.5, 1.0, 2.0};
   ViewPoolingMode mode = ViewPoolingMode::kMean;

@@ -38,7 +38,7 @@ struct BenchOptions {
   std::vector<std::string> heldout_models;  // model folder names (--heldout-models a,b,c)
   // The image path (bench_image_fusion.h, issue #19): the 2-D model, run on every
   // image_every-th survey frame of every scene, pooled, combined with each weight at read time.
-  std::string image_model_path;                       // empty = no image path
+  std::string image_model_path;  // empty = no image path; kImageOracle = ground-truth images
   int image_every = 5;
   std::vector<double> image_weights = {0.0, 0.5, 1.0, 2.0};
   bool image_pooling_max = false;                     // --image-pooling max (default mean)
@@ -46,6 +46,9 @@ struct BenchOptions {
 };
 
 extern const char kBenchUsage[];
+// --image-model oracle: the renderer's class image as the 2-D probabilities (an upper bound of
+// the image path; evaluation only).
+extern const char kImageOracle[];
 
 // The JSON key of a world file: its base name ("bookstore.world").
 std::string WorldKey(const std::string& path);
