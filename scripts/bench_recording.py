@@ -309,6 +309,16 @@ def collect(args):
         a = [v for v in ages[node] if v == v]
         result["%s_frame_age_ms_mean_of_periods" % node] = round(float(np.mean(a)), 2) if a else None
         result["%s_frame_age_ms_max_of_periods" % node] = round(float(np.max(a)), 2) if a else None
+    # The labelling of the room (recording_report.py): by geometry, and against the simulator's
+    # ground truth when the recording has one.
+    result["floor_plane_labelled_floor"] = summary.get("floor_plane_labelled_floor")
+    result["wall_planes_labelled_wall"] = summary.get("wall_planes_labelled_wall")
+    gt = summary.get("ground_truth") or {}
+    result["labels_on_ground_truth_surface"] = gt.get("on_surface_fraction")
+    result["label_accuracy_vs_ground_truth"] = gt.get("label_accuracy")
+    by_class = gt.get("accuracy_by_true_class") or {}
+    result["wall_accuracy_vs_ground_truth"] = by_class.get("wall")
+    result["floor_accuracy_vs_ground_truth"] = by_class.get("floor")
     se = summary.get("semantic", {})
     result["semantic_updates"] = se.get("updates")
     result["semantic_tsdf_messages_received"] = se.get("tsdf_messages")
@@ -355,6 +365,11 @@ def print_table(r):
     print("recording: %s frames, %s, %s Hz stamps, played at -r %s in %s s; load at start %s" % (
         g("frames"), g("format"), g("recording_frame_rate_hz", "%.1f"), g("rate"),
         g("play_wall_s"), g("loadavg_at_start")))
+    print("labelling: floor plane labelled floor %s, wall planes labelled wall %s; against the "
+          "ground truth: accuracy %s (walls %s, floor %s)" % (
+              g("floor_plane_labelled_floor", "%.3f"), g("wall_planes_labelled_wall", "%.3f"),
+              g("label_accuracy_vs_ground_truth", "%.3f"), g("wall_accuracy_vs_ground_truth", "%.3f"),
+              g("floor_accuracy_vs_ground_truth", "%.3f")))
     row = "%-10s %9s %8s %9s %6s %6s %8s %8s %8s %6s %6s"
     print(row % ("node", "published", "received", "processed", "late", "other", "p50 ms", "p95 ms",
                  "max ms", "cores", "wait"))
