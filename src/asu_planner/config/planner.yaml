@@ -6,7 +6,7 @@ path: field_guided           # field_guided | dijkstra
 camera: pan                  # pan | fixed_forward
 nbv_strategy: greedy         # greedy (argmax F = G L) | tour (first cluster of a tour over the view clusters)
 tour_region_m: 2.4           # tour: view clusters group the views of 2.4 m squares (split by walls)
-tour_gain_fraction: 0.5      # tour: views with gain >= this share of the best reachable view's
+tour_gain_fraction: 0.8      # tour: views with gain >= this share of the best reachable view's
 tour_max_clusters: 24        # tour: the most valuable clusters at most
 alpha: 1.0                   # weight of the semantic information (paper: 1.0)
 beta: 0.3                    # weight of the geometric information (paper: 0.3)

@@ -26,7 +26,7 @@ namespace asu::planner {
 
 struct TourConfig {
   double region_m = 2.4;       // region squares (rounded to whole field cells, at least one)
-  double gain_fraction = 0.5;  // keep views with gain >= this share of the best candidate's
+  double gain_fraction = 0.8;  // keep views with gain >= this share of the best candidate's
   int max_clusters = 24;       // the tour's nodes at most (highest representative gain)
   TourOptions solver;          // view_tour.h: seed, random starts, kicks
   Status validate() const;     // names the field
