@@ -69,4 +69,9 @@ if(CATKIN_ENABLE_TESTING)
            COMMAND env ASU_SKIP_BUILD=1 ASU_DATASET_JOBS=1
                    ${PACKAGE_REAL_DIR}/../../scripts/train_semantic.sh --smoke
                    --out ${CMAKE_CURRENT_BINARY_DIR}/training_smoke)
+  # The same for the 2-D appearance module (scripts/train_image.sh --smoke): seconds.
+  add_test(NAME asu_semantic_image_training_smoke
+           COMMAND env ASU_SKIP_BUILD=1 ASU_DATASET_JOBS=1
+                   ${PACKAGE_REAL_DIR}/../../scripts/train_image.sh --smoke
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/image_training_smoke)
 endif()
