@@ -14,7 +14,9 @@
 # itself failed. Runs its own roscore on a free port, so it never attaches to a running system.
 #   scripts/bench_recording.sh [--json FILE] [--frames N (1800 = 60 s)] [--seed S (1)]
 #                              [--format tum|redwood|7scenes] [--rate R (1)] [--keep DIR]
-#                              [--no-build]
+#                              [--pitch-deg D (20)] [--model FILE.onnx] [--no-build]
+# --pitch-deg: how far the recording's camera looks down; --model: the semantic network
+# (map_recording.sh --model; default the shipped model).
 # --keep DIR keeps the recording (DIR/recording) and the run's output (DIR/run: map_recording.sh's
 # summary, bag, logs) and the CPU samples (DIR/samples.json); otherwise they go to a scratch
 # folder under out/ that is removed at the end. The default JSON is out/bench_recording.json.
@@ -27,6 +29,9 @@ SEED=1
 FORMAT=tum
 RATE=1
 KEEP=""
+PITCH=20
+MAP_ARGS=()
+MODEL_NAME=shipped
 BUILD=true
 while (($#)); do
   case "$1" in
@@ -36,6 +41,8 @@ while (($#)); do
     --format) FORMAT="$2"; shift 2 ;;
     --rate) RATE="$2"; shift 2 ;;
     --keep) KEEP="$2"; shift 2 ;;
+    --pitch-deg) PITCH="$2"; shift 2 ;;
+    --model) MAP_ARGS+=(--model "$(realpath "$2")"); MODEL_NAME="$(basename "$2")"; shift 2 ;;
     --no-build) BUILD=false; shift ;;
     *) echo "bench_recording.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -70,7 +77,7 @@ echo "load average at start: $LOADAVG ($(nproc) cores)"
 echo "writing the recording: $FRAMES frames, $FORMAT, seed $SEED..."
 t0=$(date +%s%N)
 "$WS/devel/lib/asu_recordings/asu_sim_recording" --out "$WORK/recording" --format "$FORMAT" \
-  --seed "$SEED" --frames "$FRAMES" --noise kinect_v1 --pitch-deg 20 >"$WORK/sim_recording.log" 2>&1 \
+  --seed "$SEED" --frames "$FRAMES" --noise kinect_v1 --pitch-deg "$PITCH" >"$WORK/sim_recording.log" 2>&1 \
   || { cat "$WORK/sim_recording.log" >&2; echo "bench_recording.sh: the recording was not written" >&2; exit 1; }
 WRITE_S=$(awk -v a="$t0" -v b="$(date +%s%N)" 'BEGIN { printf "%.1f", (b - a) / 1e9 }')
 
@@ -82,7 +89,7 @@ asu_start probe "$WORK/probe.log" /usr/bin/python3 "$ROOT/scripts/bench_recordin
   --out "$WORK/samples.json" --root $$
 PROBE_PID=${ASU_PIDS[-1]}
 asu_start map_recording "$WORK/map_recording.log" "$ROOT/scripts/map_recording.sh" \
-  "$WORK/recording" --format "$FORMAT" --out "$WORK/run" --rate "$RATE"
+  "$WORK/recording" --format "$FORMAT" --out "$WORK/run" --rate "$RATE" "${MAP_ARGS[@]}"
 MAP_PID=${ASU_PIDS[-1]}
 tail -n +1 -f --pid="$MAP_PID" "$WORK/map_recording.log" | grep --line-buffered -E '^  playing|^player ' || true
 MAP_RC=0
@@ -97,7 +104,7 @@ fi
 COLLECT_RC=0
 /usr/bin/python3 "$ROOT/scripts/bench_recording.py" collect --run "$WORK/run" \
   --samples "$WORK/samples.json" --json "$JSON" --rate "$RATE" --meta \
-  "frames=$FRAMES" "seed=$SEED" "format=$FORMAT" "noise=kinect_v1" "pitch_deg=20" \
+  "frames=$FRAMES" "seed=$SEED" "format=$FORMAT" "noise=kinect_v1" "pitch_deg=$PITCH" "model=$MODEL_NAME" \
   "loadavg_at_start=$LOADAVG" "recording_write_s=$WRITE_S" \
   "commit=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)" \
   "date=$(date -u +%Y-%m-%dT%H:%M:%SZ)" "map_recording_exit=$MAP_RC" || COLLECT_RC=$?

@@ -8,7 +8,8 @@
 # logs of every process in --out. Stops every process it started, by PID.
 #   scripts/map_recording.sh DIR [--format auto|tum|redwood|7scenes] [--out DIR] [--rate R]
 #                            [--max-frames N] [--camera NAME] [--T-map-world 'x y z qx qy qz qw']
-#                            [--depth-encoding 32FC1|16UC1]
+#                            [--depth-encoding 32FC1|16UC1] [--model FILE.onnx]
+# --model: the semantic network (asu_semantic_node ~model_path; default the shipped model).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 asu_usage_if_help "$@"
@@ -22,6 +23,7 @@ shift
 FORMAT=auto
 OUT="$ROOT/out/recording"
 PLAYER_ARGS=()
+SEMANTIC_ARGS=()
 while (($#)); do
   case "$1" in
     --format) FORMAT="$2"; shift 2 ;;
@@ -30,6 +32,7 @@ while (($#)); do
     --max-frames) PLAYER_ARGS+=("_max_frames:=$2"); shift 2 ;;
     --camera) PLAYER_ARGS+=("_camera:=$2"); shift 2 ;;
     --depth-encoding) PLAYER_ARGS+=("_depth_encoding:=$2"); shift 2 ;;
+    --model) SEMANTIC_ARGS+=("_model_path:=$(realpath "$2")"); shift 2 ;;
     --T-map-world) PLAYER_ARGS+=("_T_map_world:=$2"); shift 2 ;;
     *) echo "map_recording.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -51,7 +54,8 @@ asu_start_roscore "$OUT/roscore.log"
 rosparam set /use_sim_time true
 asu_start asu_fusion "$OUT/asu_fusion.log" rosrun asu_fusion asu_fusion_node
 asu_start asu_occupancy "$OUT/asu_occupancy.log" rosrun asu_occupancy asu_occupancy_node
-asu_start asu_semantic "$OUT/asu_semantic.log" rosrun asu_semantic asu_semantic_node
+asu_start asu_semantic "$OUT/asu_semantic.log" rosrun asu_semantic asu_semantic_node \
+  "${SEMANTIC_ARGS[@]}"
 # Telemetry to an LCM log through the file:// provider (no multicast needed), for asu_report.
 asu_start asu_lcm_bridge "$OUT/asu_lcm_bridge.log" \
   rosrun asu_telemetry asu_lcm_bridge _lcm_url:="file://$OUT/run.lcmlog?mode=w"
