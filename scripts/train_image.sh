@@ -7,12 +7,13 @@
 #      library model), a --frames survey through each, every --every-th frame,
 #   2. trains ImageNet with PyTorch (seeded; --device auto|cpu|cuda),
 #   3. exports OUT/imagenet.onnx, kept only if OpenCV DNN reproduces torch (its .check.json).
-#   scripts/train_image.sh [--out DIR] [--data DIR] [--houses 140] [--classic 30] [--every 30]
-#                          [--frames 900] [--epochs 6] [--batch 16] [--seed 1] [--jobs N]
+#   scripts/train_image.sh [--out DIR] [--data DIR] [--houses 140] [--classic 30] [--every 20]
+#                          [--frames 900] [--epochs 3] [--batch 16] [--seed 1] [--jobs N]
 #                          [--shard i/n] [--device auto|cpu|cuda] [--install]
-#   scripts/train_image.sh --smoke     # the whole pipeline on 3 houses and 1 epoch, about a minute
-# --install copies the accepted model to src/asu_semantic/model/imagenet_transfer.onnx (with its
-# check, history and training.json). The dataset is resumable (seeds already written are kept).
+#   scripts/train_image.sh --smoke     # the whole pipeline on 3 tiny houses, 1 epoch, about 20 s
+# The defaults make the shipped model: --install copies the accepted one to
+# src/asu_semantic/model/imagenet_transfer.onnx (with its check, history and training.json).
+# The dataset is resumable (seeds already written are kept).
 # --jobs N runs N dataset processes (default 2); --shard i/n writes only the i-th of n parts of
 # every split's seeds (seed k of the list when k mod n = i-1) and stops before training, as
 # train_semantic.sh does: copy the shards' data folders together and run without --shard.
@@ -24,9 +25,9 @@ OUT_SET=0
 DATA=""
 HOUSES=140
 CLASSIC=30
-EVERY=30
+EVERY=20
 FRAMES=900
-EPOCHS=6
+EPOCHS=3
 BATCH=16
 SEED=1
 SMOKE=0
@@ -50,7 +51,7 @@ while (($#)); do
     --jobs) JOBS="$2"; shift 2 ;;
     --shard) SHARD="$2"; shift 2 ;;
     --device) DEVICE="$2"; shift 2 ;;
-    -h|--help) sed -n 2,19p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
     *) echo "train_image.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
