@@ -8,7 +8,7 @@
 #   3. exports ONNX and accepts it only if OpenCV DNN reproduces torch (export.py).
 #   scripts/train_semantic.sh [--out DIR] [--data DIR] [--epochs N] [--seed N] [--install]
 #                             [--jobs N] [--shard i/n] [--device auto|cpu|cuda]
-#                             [--recipe shipped|handheld|transfer]
+#                             [--recipe shipped|transfer]
 #   scripts/train_semantic.sh --smoke      # the whole pipeline on a tiny dataset, in seconds (CI)
 # --install copies the accepted model to src/asu_semantic/model/semnet_v1.onnx (the shipped one).
 # Datasets are resumable: snapshots already written are kept. --jobs N runs N dataset processes
@@ -16,12 +16,12 @@
 # list when k mod n = i-1) and stops before training: run one shard per machine, copy the data
 # folders together, then run without --shard (existing snapshots are skipped) to train.
 # --device: training on a CUDA device when PyTorch sees one (auto, the default), same seed.
-# --recipe shipped (default) makes the shipped model: classic houses, Gaussian depth noise, true
-# poses (training/splits.json "train", "val"); --recipe transfer the transfer experiment of
-# MODEL_CARD.md (splits.json "transfer"; output in out/semantic_training_transfer by default);
-# --recipe handheld the shipped data plus splits.json "handheld": classic houses surveyed with a
-# hand-held camera's views (--camera-motion handheld) and the Kinect v1 sensor (output in
-# out/semantic_training_handheld).
+# --recipe shipped (default) makes the shipped model: classic houses surveyed by the robot's
+# camera with Gaussian depth noise and true poses (training/splits.json "train", "val"), plus
+# classic houses surveyed with a hand-held camera's views and the Kinect v1 sensor (splits.json
+# "handheld", asu_semantic_dataset --camera-motion handheld); --recipe transfer the transfer
+# experiment of MODEL_CARD.md (splits.json "transfer"; output in out/semantic_training_transfer
+# by default).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 PKG="$ROOT/src/asu_semantic"
@@ -65,9 +65,8 @@ fi
 if [[ -n "$SHARD" ]] && ((INSTALL)); then
   echo "train_semantic.sh: --install is refused with --shard (a shard does not train)" >&2; exit 2
 fi
-case "$RECIPE" in shipped|handheld|transfer) ;; *)
-  echo "train_semantic.sh: --recipe must be shipped, handheld or transfer, not '$RECIPE'" >&2
-  exit 2 ;;
+case "$RECIPE" in shipped|transfer) ;; *)
+  echo "train_semantic.sh: --recipe must be shipped or transfer, not '$RECIPE'" >&2; exit 2 ;;
 esac
 if [[ "$RECIPE" != shipped ]] && ((!SMOKE && !OUT_SET)); then
   OUT="${OUT%/}_$RECIPE"
@@ -153,15 +152,14 @@ elif [[ "$RECIPE" == transfer ]]; then
     "${VAL_LIB[@]}"
   TRAIN_ARGS=(--epochs "$EPOCHS")
 else
-  # The shipped model's data: the benchmark's classic houses and sensor.
+  # The shipped model's data: the benchmark's classic houses and sensor ...
   SHIPPED=(--house-style classic --sensor gaussian --pose-error-m 0 --pose-error-deg 0)
   make_split train "$(split_field train seeds)" "$(split_field train frames)" \
     "$(split_field train snapshots)" "${SHIPPED[@]}"
-  if [[ "$RECIPE" == handheld ]]; then
-    make_split train "$(split_field handheld seeds)" "$(split_field train frames)" \
-      "$(split_field train snapshots)" --house-style classic --sensor "$(split_field handheld sensor)" \
-      --pose-error-m 0 --pose-error-deg 0 --camera-motion handheld
-  fi
+  # ... and the same houses' kind seen as a person's recording sees them.
+  make_split train "$(split_field handheld seeds)" "$(split_field train frames)" \
+    "$(split_field train snapshots)" --house-style classic --sensor "$(split_field handheld sensor)" \
+    --pose-error-m 0 --pose-error-deg 0 --camera-motion handheld
   make_split val "$(split_field val seeds)" "$(split_field val frames)" "$(split_field val snapshots)" \
     "${SHIPPED[@]}"
   TRAIN_ARGS=(--epochs "$EPOCHS" --colour-augment off)
