@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "asu_eval/camera_motion.h"
 #include "asu_fusion/tsdf_integrator.h"
 #include "asu_sim/class_map.h"
 #include "asu_sim/house_generator.h"
@@ -39,6 +40,11 @@ Status Survey(const DatasetExportConfig& config, std::uint32_t seed, const std::
   out->poses.clear();
   if (Status s = sim::MakeSurveyTrajectory(out->scene, robot, survey, &out->poses); !s.ok()) {
     return Status::Error(what + ": survey trajectory: " + s.message());
+  }
+  // The camera the dataset asks for: the survey's own, or a hand-held one along its path.
+  CameraMotion camera_motion(config.camera_motion, seed);
+  for (sim::SurveyPose& pose : out->poses) {
+    pose.T_map_optical = camera_motion.next(pose.T_map_optical);
   }
   out->render = DatasetRenderConfig(config, seed);
   if (Status s = out->render.validate(); !s.ok()) {

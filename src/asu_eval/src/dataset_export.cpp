@@ -11,6 +11,7 @@
 #include "asu_sim/survey_trajectory.h"
 #include "asu_core/timing.h"
 #include "asu_fusion/tsdf_integrator.h"
+#include "asu_eval/bench_scene.h"
 #include "asu_eval/dataset_settings.h"
 #include "asu_eval/npy_writer.h"
 #include "asu_semantic/semantic_input.h"
@@ -299,42 +300,24 @@ Status ExportWithLibrary(const DatasetExportConfig& config, std::uint32_t seed,
     return Status::Ok();
   }
 
-  const sim::HouseConfig house = DatasetHouseConfig(config, seed);
-  if (Status s = house.validate(); !s.ok()) return SeedError(seed, "house: " + s.message());
-  sim::Scene scene;
-  if (Status s = sim::GenerateHouse(house, seed, &scene); !s.ok()) {
-    return SeedError(seed, "house generation: " + s.message());
+  BenchScene bench;
+  if (Status s = MakeHouseBenchScene(config, seed, DatasetHouseConfig(config, seed), &bench);
+      !s.ok()) {
+    return s;
   }
+  const sim::Scene& scene = bench.scene;
+  const std::vector<sim::SurveyPose>& poses = bench.poses;
   summary->floor_area_m2 = scene.floor_area_m2;
-
-  sim::SurveyConfig survey;
-  survey.num_frames = config.frames;
-  survey.seed = seed;
-  survey.step_m = config.step_m;
-  survey.clearance_m = config.survey_clearance_m;
-  if (Status s = survey.validate(); !s.ok()) return SeedError(seed, "survey: " + s.message());
-  const sim::RobotConfig robot;
-  summary->start_moved_m = PlaceSurveyStart(robot, survey, &scene);
-  if (summary->start_moved_m < 0.0) {
-    return SeedError(seed, "survey: no free space with clearance " +
-                               std::to_string(survey.clearance_m) + " m in the house");
-  }
-  std::vector<sim::SurveyPose> poses;
-  if (Status s = sim::MakeSurveyTrajectory(scene, robot, survey, &poses); !s.ok()) {
-    return SeedError(seed, "survey trajectory: " + s.message());
-  }
+  summary->start_moved_m = bench.start_moved_m;
   if (static_cast<int>(poses.size()) < missing.back()) {
     return SeedError(seed, "survey trajectory has " + std::to_string(poses.size()) +
                                " poses, fewer than " + std::to_string(missing.back()));
   }
 
-  const sim::RenderConfig render_config = DatasetRenderConfig(config, seed);
-  if (Status s = render_config.validate(); !s.ok())
-    return SeedError(seed, "render: " + s.message());
+  const sim::RenderConfig& render_config = bench.render;
   sim::Renderer renderer(scene, sim::RendererConfigFor(render_config));
   const std::unique_ptr<sim::KinectSensor> kinect = sim::MakeKinectSensor(render_config);
   PoseErrorModel pose_error(config.pose_error, DatasetPoseErrorSeed(seed));
-  CameraMotion camera_motion(config.camera_motion, seed);
   const fusion::TsdfConfig tsdf_config;
   fusion::TsdfVolume volume(tsdf_config);
   fusion::TsdfIntegrator integrator;
@@ -344,7 +327,7 @@ Status ExportWithLibrary(const DatasetExportConfig& config, std::uint32_t seed,
   sim::RenderedFrame frame;
   std::size_t next = 0;
   for (int i = 0; i < missing.back(); ++i) {
-    const Isometry3d T_map_optical = camera_motion.next(poses[i].T_map_optical);
+    const Isometry3d& T_map_optical = poses[i].T_map_optical;
     if (!T_map_optical.matrix().allFinite()) {
       return SeedError(seed, "frame " + std::to_string(i) + ": non-finite camera pose");
     }

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "asu_core/timing.h"
+#include "asu_eval/bench_scene.h"
 #include "asu_eval/dataset_settings.h"
 #include "asu_eval/npy_writer.h"
 #include "asu_sim/house_generator.h"
@@ -154,29 +155,15 @@ Status ExportSceneImages(const ImageDatasetConfig& config_in, std::uint32_t seed
   }
 
   // The house and the survey exactly as ExportSceneSnapshots makes them.
-  const sim::HouseConfig house = DatasetHouseConfig(dataset, seed);
-  if (Status s = house.validate(); !s.ok()) return SeedError(seed, "house: " + s.message());
-  sim::Scene scene;
-  if (Status s = sim::GenerateHouse(house, seed, &scene); !s.ok()) {
-    return SeedError(seed, "house generation: " + s.message());
+  BenchScene bench;
+  if (Status s = MakeHouseBenchScene(dataset, seed, DatasetHouseConfig(dataset, seed), &bench);
+      !s.ok()) {
+    return s;
   }
+  const sim::Scene& scene = bench.scene;
+  const std::vector<sim::SurveyPose>& poses = bench.poses;
   summary->floor_area_m2 = scene.floor_area_m2;
-  sim::SurveyConfig survey;
-  survey.num_frames = dataset.frames;
-  survey.seed = seed;
-  survey.step_m = dataset.step_m;
-  survey.clearance_m = dataset.survey_clearance_m;
-  if (Status s = survey.validate(); !s.ok()) return SeedError(seed, "survey: " + s.message());
-  const sim::RobotConfig robot;
-  summary->start_moved_m = PlaceSurveyStart(robot, survey, &scene);
-  if (summary->start_moved_m < 0.0) {
-    return SeedError(seed, "survey: no free space with clearance " +
-                               std::to_string(survey.clearance_m) + " m in the house");
-  }
-  std::vector<sim::SurveyPose> poses;
-  if (Status s = sim::MakeSurveyTrajectory(scene, robot, survey, &poses); !s.ok()) {
-    return SeedError(seed, "survey trajectory: " + s.message());
-  }
+  summary->start_moved_m = bench.start_moved_m;
   const int num_poses = std::min<int>(dataset.frames, static_cast<int>(poses.size()));
   // The renderer's noise changes depth only; the frames between the chosen ones need no render.
   sim::Renderer renderer(scene, sim::RendererConfigFor(render_config));
@@ -221,7 +208,7 @@ Status ExportSceneImages(const ImageDatasetConfig& config_in, std::uint32_t seed
   nlohmann::json meta = settings;
   meta["survey_poses"] = poses.size();
   meta["num_frames"] = frames.size();
-  meta["target_floor_area_m2"] = house.target_floor_area_m2;
+  meta["target_floor_area_m2"] = bench.target_floor_area_m2;
   meta["floor_area_m2"] = scene.floor_area_m2;
   meta["survey_start_moved_m"] = summary->start_moved_m;
   meta["full_camera"] = CameraJson(render_config.camera);

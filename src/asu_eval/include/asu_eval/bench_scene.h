@@ -23,7 +23,7 @@ namespace asu::semantic {
 
 struct BenchScene {
   sim::Scene scene;
-  std::vector<sim::SurveyPose> poses;  // config.frames poses
+  std::vector<sim::SurveyPose> poses;  // config.frames poses, with config.camera_motion applied
   sim::RenderConfig render;              // Kinect v1, Gaussian depth noise seeded with the seed
   double target_floor_area_m2 = 0.0;     // 0 for worlds
   double start_moved_m = 0.0;            // how far the survey start was moved into free space
